@@ -168,6 +168,8 @@ public:
   }
 
   /// Advances one step; returns its dt. Throws NumericalFailure when the state goes bad.
+  /// external_acceleration (optional, e.g. from a coupling) is indexed by particle id, not by position in
+  /// particles(): the step may re-sort the particles by cell before it uses it.
   T step(const std::vector<VecT>* external_acceleration = nullptr) {
     if (!initialized_) initialize();
     auto& x = particles_.template get<demps::field::Position>();
@@ -176,6 +178,7 @@ public:
     const auto& kind = particles_.template get<field::Kind>();
     const auto& rho = particles_.template get<field::Density>();
     const auto& mu = particles_.template get<field::Viscosity>();
+    const auto& id = particles_.template get<demps::field::Id>();
     auto& n = particles_.template get<field::NumberDensity>();
     const std::size_t N = x.size();
     const auto Ns = static_cast<std::ptrdiff_t>(N);
@@ -211,7 +214,7 @@ public:
             lap += laplacian_.coefficient(kernel_, r) * (u[j] - u[i]);
           });
         VecT a = (mu[i] / rho[i]) * lap + params_.gravity;
-        if (external_acceleration) a += (*external_acceleration)[i];
+        if (external_acceleration) a += (*external_acceleration)[std::size_t(id[i])];
         u_star_[i] = u[i] + dt * a;
       }
       for (std::size_t i = 0; i < N; ++i)
