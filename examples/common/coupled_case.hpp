@@ -1,0 +1,87 @@
+#pragma once
+// What the DEM-MPS examples (settling, sheetflow) share: the fluid variant dispatch for the coupled solver,
+// the grain type with a fluid force, VTK output of fluid and grains, and the closing summary.
+#include <demps/coupling.hpp>
+#include <demps/dem.hpp>
+#include <demps/io/progress.hpp>
+#include <demps/io/run_report.hpp>
+#include <demps/io/summary.hpp>
+#include <demps/io/vtu_series.hpp>
+#include <demps/mps/variants.hpp>
+#include <demps/solver.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace demps::examples {
+
+/// The fluid types a coupled example can run with (3D, double): flag value -> type.
+template <class Fn>
+void dispatch_coupled_fluid(const std::string& variant, Fn&& fn) {
+  if (variant == "standard") fn.template operator()<mps::StandardFluid<3, double>>();
+  else if (variant == "hl-hs-ecs") fn.template operator()<mps::HlHsEcsFluid<3, double>>();
+  else if (variant == "hl-hs-ecs-ds") fn.template operator()<mps::HlHsEcsDsFluid<3, double>>();
+  else fn.template operator()<mps::EnhancedFluid<3, double>>();
+}
+
+/// VTK series of fluid particles and grains (<out>/fluid.pvd, <out>/grains.pvd), written every `every`
+/// simulated seconds when enabled.
+class CoupledVtk {
+public:
+  CoupledVtk(bool enabled, const std::filesystem::path& out, double every) : every_(every) {
+    if (enabled) {
+      fluid_.emplace(out, "fluid");
+      grains_.emplace(out, "grains");
+    }
+  }
+  template <class Solver>
+  void maybe_write(const Solver& s, double& output_seconds) {
+    if (!fluid_ || double(s.time()) < next_ - 1e-12) return;
+    ScopedTimer t(output_seconds);
+    fluid_->write(io::make_vtu_frame(s.fluid().particles()), double(s.time()));
+    if (s.grains().size() > 0) grains_->write(io::make_vtu_frame(s.grains().storage()), double(s.time()));
+    next_ += every_;
+  }
+
+private:
+  std::optional<io::VtuSeries> fluid_, grains_;
+  double every_, next_ = 0;
+};
+
+/// The summary every coupled example writes: identity, timing breakdown (neighbour and PPE from the fluid,
+/// DEM, projection, output), PPE statistics, DEM step ratio.
+template <class Solver>
+io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, double wall, double output_seconds) {
+  io::RunSummary r;
+  r.case_name = case_name;
+  r.variant = Solver::variant();
+  r.dim = Solver::dim;
+  r.particles = std::int64_t(s.fluid().particles().size() + s.grains().size());
+  r.steps = s.steps();
+  r.threads = parallel::max_threads();
+  r.wall_seconds = wall;
+  const auto& f = s.fluid().timings();
+  const auto& g = s.grains().timings();
+  r.time_breakdown = {{"neighbor", f.neighbor},         {"prediction", f.prediction},
+                      {"ppe_assembly", f.ppe_assembly}, {"ppe", f.ppe_solve},
+                      {"correction", f.correction + f.health},
+                      {"projection", s.timings().coupling},
+                      {"dem", g.neighbor + g.contact + g.integrate},
+                      {"output", output_seconds}};
+  const auto& ppe = s.fluid().ppe_stats();
+  r.metric("ppe_iterations_mean", ppe.iterations_mean())
+      .metric("ppe_iterations_max", ppe.iterations_max)
+      .metric("ppe_failures", double(ppe.failures))
+      .metric("fluid_particles", double(s.fluid().particles().size()))
+      .metric("grains", double(s.grains().size()))
+      .metric("dem_steps", double(s.grains().steps()));
+  r.parameter("l0", double(s.fluid().params().l0))
+      .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
+      .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))
+      .parameter("courant", double(s.fluid().courant()));
+  if (s.grains().size() > 0) r.parameter("dem_dt", double(s.grains().dt())).parameter("dem_tc_over_dt", double(s.grains().dt_ratio()));
+  return r;
+}
+
+}  // namespace demps::examples

@@ -1,0 +1,171 @@
+// One grain released in still water in a 3D tank: the first check of a fluid-grain coupling. A grain
+// heavier than water must reach a terminal velocity (Ferguson & Church 2004 give ~0.23 m/s for d = 3.5 mm,
+// s = 1.54); a neutrally buoyant one (s = 1) must stay where it is.
+//   settling --out out/settling [--s 1.54] [--d 0.0035] [--l0 0.0035] [--end-time 0.6] [--vtk]
+// Metrics (summary.json): terminal_velocity (mean downward speed over 40-80 % of the fall height, or, when
+// the grain does not fall, the largest speed), reference_velocity, terminal_velocity_rel_error,
+// terminal_drift_rel (the change of the speed between the two halves of that window: small when settled),
+// max_displacement_d (largest displacement / d, the neutral-buoyancy check). Also trajectory.csv.
+#include "common/coupled_case.hpp"
+
+#include <demps/io/cli.hpp>
+#include <demps/io/csv_writer.hpp>
+#include <demps/io/run_main.hpp>
+#include <demps/scene/tank.hpp>
+
+#include <cmath>
+
+using namespace demps;
+
+namespace {
+struct Options {
+  std::string out = "out/settling", variant = "hl-hs-ecs-ds", rotation = "free";
+  double s = 1.54, d = 0.0035, l0 = 0.0035, end_time = 0.6, width_d = 10, depth_d = 40, release_d = 6;
+  double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
+  int threads = 0;
+  bool vtk = false, quiet = false;
+};
+
+template <class Fluid, class Rotation>
+void run(const Options& o) {
+  using T = double;
+  using V = Vec<3, T>;
+  using Grains = dem::Grains<3, T, dem::LinearSpringDashpot<dem::ConstantFriction>, Rotation, dem::FluidForcing>;
+  using Solver = Coupled<Fluid, Grains, coupling::VolumeFraction>;
+  const T g = 9.81, rho_l = 1000, width = o.width_d * o.d, depth = o.depth_d * o.d;
+
+  typename Fluid::Params fp;
+  fp.l0 = o.l0;
+  fp.re_over_l0 = T(mps::default_re_over_l0<Fluid>);
+  fp.density = rho_l;
+  fp.viscosity = rho_l * o.nu;
+  fp.gravity = V(0, 0, -g);
+  const T w_ref = coupling::FergusonChurch<T>{}(o.d, o.s, o.nu, g);
+  fp.dt_max = T(0.2) * o.l0 / std::max(std::abs(w_ref), T(0.05));
+  scene::TankSpec<3, T> tank;
+  tank.hi = V(width, width, depth);
+  tank.l0 = o.l0;
+  tank.re = o.l0 * fp.re_over_l0;
+  tank.headroom = T(0.25) * depth;
+  const Box<3, T> box = tank.domain();
+  typename Grains::Parameters gp;
+  gp.gravity = fp.gravity;
+  typename Grains::LawParameters lp;
+  lp.stiffness = o.stiffness;
+  lp.restitution = 0.5;
+  lp.friction.mu = 0.4;
+  Solver solver(box, fp, gp, lp);
+  auto& fluid = solver.fluid();
+  auto& grains = solver.grains();
+  scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
+  scene::build_fluid_block(V::Zero().eval(), V(width, width, depth), o.l0,
+                           [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
+
+  const V release(width / 2, width / 2, depth - o.release_d * o.d);
+  grains.add(release, o.d / 2, o.s * rho_l);
+  for (int a = 0; a < 3; ++a) {  // the tank's inner faces
+    V n = V::Zero();
+    n[a] = 1;
+    grains.add_plane(dem::Plane<3, T>(V::Zero(), n));
+    if (a < 2) grains.add_plane(dem::Plane<3, T>(tank.hi, -n));
+  }
+
+  examples::CoupledVtk vtk(o.vtk, o.out, o.vtk_every);
+  io::ProgressOptions po;
+  po.end_time = o.end_time;
+  po.quiet = o.quiet;
+  io::ProgressLine progress(po);
+  std::vector<double> ts, zs, ws;
+  double output_seconds = 0, max_disp = 0;
+  Stopwatch wall;
+  solver.fluid().initialize();
+  vtk.maybe_write(solver, output_seconds);
+  solver.run_until(o.end_time, [&](const Solver& s) {
+    const auto& gs = s.grains().storage();
+    const V x = gs.template get<dem::field::Position>()[0], v = gs.template get<dem::field::Velocity>()[0];
+    ts.push_back(double(s.time()));
+    zs.push_back(x[2]);
+    ws.push_back(v[2]);
+    max_disp = std::max(max_disp, double(s.grains().box().minimum_image(V(x - release)).norm()));
+    vtk.maybe_write(s, output_seconds);
+    progress.update(s.steps(), double(s.time()),
+                    fmt::format("z {:.4f} m  w {:+.4f} m/s  PPE {} it  DEM {}", x[2], v[2],
+                                s.fluid().last_ppe().iterations, s.last_substeps()));
+  });
+  progress.finish();
+  const double wall_s = wall.seconds();
+
+  // the settled speed: mean over 40-80 % of the fall from the release height to one diameter above the floor
+  const double z0 = release[2], z1 = o.d, zs_a = z0 - 0.4 * (z0 - z1), zs_b = z0 - 0.8 * (z0 - z1);
+  std::vector<double> window;
+  for (std::size_t k = 0; k < ts.size(); ++k)
+    if (zs[k] <= zs_a && zs[k] >= zs_b) window.push_back(-ws[k]);
+  double terminal = 0, drift = 0;
+  if (window.size() >= 4) {
+    const std::size_t h = window.size() / 2;
+    double a = 0, b = 0;
+    for (std::size_t k = 0; k < h; ++k) a += window[k];
+    for (std::size_t k = h; k < window.size(); ++k) b += window[k];
+    a /= double(h);
+    b /= double(window.size() - h);
+    terminal = 0.5 * (a + b);
+    drift = (b - a) / std::max(std::abs(terminal), 1e-12);
+  } else {
+    for (double w : ws) terminal = std::max(terminal, std::abs(w));
+  }
+  {
+    ScopedTimer t(output_seconds);
+    io::CsvTable::from_columns({"t", "z", "w"}, ts, zs, ws).write(std::filesystem::path(o.out) / "trajectory.csv");
+  }
+  auto sum = examples::coupled_summary("settling", solver, wall_s, output_seconds);
+  sum.metric("terminal_velocity", terminal)
+      .metric("reference_velocity", std::abs(w_ref))
+      .metric("terminal_velocity_rel_error", w_ref != 0 ? terminal / std::abs(w_ref) - 1 : terminal)
+      .metric("terminal_drift_rel", drift)
+      .metric("window_samples", double(window.size()))
+      .metric("max_displacement_d", max_disp / o.d);
+  sum.parameter("s", o.s).parameter("d", o.d).parameter("l0_over_d", o.l0 / o.d).parameter("nu", o.nu)
+      .parameter("width", width).parameter("depth", depth).parameter("rotation", o.rotation)
+      .parameter("fluid_variant", o.variant).parameter("end_time", o.end_time);
+  std::printf("settling s = %.3g, d = %.3g m, l0/d = %.3g: terminal velocity %.4f m/s (reference %.4f, %+.1f %%), "
+              "drift %+.1f %%, max displacement %.3g d\n",
+              o.s, o.d, o.l0 / o.d, terminal, std::abs(w_ref), 100 * (w_ref != 0 ? terminal / std::abs(w_ref) - 1 : 0),
+              100 * drift, max_disp / o.d);
+  io::finish_run(sum, o.out);
+}
+
+int main_impl(int argc, char** argv) {
+  Options o;
+  io::CommandLine cli("settling", "one grain settling in still water: terminal velocity against Ferguson & Church");
+  cli.add("--out", o.out, "output directory");
+  cli.add("--s", o.s, "grain specific density rho_s / rho_l").greater_than(0.0).at_most(20.0);
+  cli.add("--d", o.d, "grain diameter [m]").greater_than(0.0).at_most(0.1);
+  cli.add("--l0", o.l0, "fluid particle spacing [m]").greater_than(0.0).at_most(0.1);
+  cli.add("--end-time", o.end_time, "simulated time [s]").greater_than(0.0).at_most(100.0);
+  cli.add("--width", o.width_d, "tank width in grain diameters").at_least(4.0).at_most(200.0);
+  cli.add("--depth", o.depth_d, "water depth in grain diameters").at_least(8.0).at_most(1000.0);
+  cli.add("--release", o.release_d, "release depth below the surface in grain diameters").at_least(1.0).at_most(100.0);
+  cli.add("--nu", o.nu, "kinematic viscosity of the water [m2/s]").greater_than(0.0).at_most(1.0);
+  cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
+  cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--rotation", o.rotation, "grain rotation").one_of({"free", "locked"});
+  cli.add("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
+  cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");
+  cli.add("--vtk-every", o.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
+  cli.add("--quiet", o.quiet, "no progress line");
+  if (cli.parse(argc, argv) == io::ParseResult::help) return 0;
+  if (o.release_d >= o.depth_d - 2)
+    throw InvalidParameter("--release", fmt::format("{}", o.release_d), fmt::format("< --depth - 2 = {}", o.depth_d - 2));
+  if (o.width_d * o.d < 4 * o.l0)
+    throw InvalidParameter("--width", fmt::format("{}", o.width_d), fmt::format(">= 4 l0 / d = {}", 4 * o.l0 / o.d));
+  parallel::set_threads(o.threads);
+  std::filesystem::create_directories(o.out);
+  examples::dispatch_coupled_fluid(o.variant, [&]<class Fluid>() {
+    if (o.rotation == "free") run<Fluid, dem::FreeRotation>(o);
+    else run<Fluid, dem::LockedRotation>(o);
+  });
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) { return io::run_main(argc, argv, main_impl); }
