@@ -1,0 +1,28 @@
+// The Ferguson & Church (2004) reference against its limits: Stokes for small grains, the drag-dominated
+// square-root law for large ones, about 0.23 m/s for the paper's grain.
+#include <demps/coupling/settling_velocity.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using demps::coupling::FergusonChurch;
+
+TEST_CASE("Ferguson-Church settling velocity", "[coupling][reference]") {
+  const FergusonChurch<double> fc;
+  const double g = 9.81, nu = 1e-6;
+  SECTION("the paper's grain: d = 3.5 mm, s = 1.54") { CHECK(fc(0.0035, 1.54, nu, g) == Approx(0.2326).epsilon(2e-3)); }
+  SECTION("Stokes limit for fine grains") {
+    const double d = 2e-6, R = 1.65;
+    CHECK(fc(d, 1 + R, nu, g) == Approx(R * g * d * d / (18 * nu)).epsilon(2e-3));
+  }
+  SECTION("square-root law for coarse grains") {
+    const double d = 0.05, R = 1.65;
+    CHECK(fc(d, 1 + R, nu, g) == Approx(std::sqrt(R * g * d / (0.75 * 0.4))).epsilon(2e-2));
+  }
+  SECTION("neutral and light grains") {
+    CHECK(fc(0.0035, 1.0, nu, g) == 0.0);
+    CHECK(fc(0.0035, 0.5, nu, g) < 0.0);
+  }
+  SECTION("bad input is refused") { CHECK_THROWS_AS(fc(-1.0, 1.5, nu, g), demps::InvalidParameter); }
+}
