@@ -85,3 +85,31 @@ TEST_CASE("a run that goes bad stops with what, when and which particle", "[mps]
     CHECK(e.particle() == id);
   }
 }
+
+TEST_CASE("DS inside the fluid step acts on the end-of-step separation, not on the predicted one twice",
+          "[mps][fluid][ds]") {
+  // Two isolated fluid particles (both free-surface, so p = 0 and the step is prediction + DS only), no
+  // gravity, no viscosity. By the time DS runs the predictor has already moved them by dt u*, so what DS
+  // must judge is r*_ij + dt (u - u*)_ij. Before the fix the fluid passed u, counting dt u* twice.
+  using F = mps::HlHsEcsDsFluid<2, double>;
+  const double l0 = 0.01;
+  F::Params p;
+  p.l0 = l0;
+  p.viscosity = 0;
+  p.dt_max = 0.01;  // the Courant bound 0.2 l0 / 0.05 = 0.04 s does not bind: dt = 0.01 s
+  const double d_ij = p.alpha_ds * l0;
+  auto run_pair = [&](double start, double speed) {
+    F f(Box<2, double>(Vec<2, double>(-0.1, -0.1), Vec<2, double>(0.1, 0.1)), p);
+    f.add(Vec<2, double>(-start / 2, 0), mps::ParticleKind::Fluid, Vec<2, double>(speed, 0));
+    f.add(Vec<2, double>(start / 2, 0), mps::ParticleKind::Fluid, Vec<2, double>(-speed, 0));
+    const double dt = f.step();
+    REQUIRE(dt == Approx(0.01));
+    const auto& x = f.particles().get<field::Position>();
+    return (x[1] - x[0]).norm();
+  };
+  // Closing by 2 * 0.05 * 0.01 = 0.1 l0 from 0.95 l0: ends at 0.85 l0 > d_ij = 0.8 l0, so DS must not act
+  // (the old call predicted 0.75 l0 and pushed the pair to 0.9 l0).
+  CHECK(run_pair(0.95 * l0, 0.05) == Approx(0.85 * l0).epsilon(1e-12));
+  // From 0.85 l0 the same closing would end at 0.75 l0 < d_ij: DS stops the pair exactly at d_ij.
+  CHECK(run_pair(0.85 * l0, 0.05) == Approx(d_ij).epsilon(1e-12));
+}

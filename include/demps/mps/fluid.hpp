@@ -11,7 +11,8 @@
 //
 // One step (projection method of Chorin 1968 as MPS uses it; docs/theory/mps.md gives the derivation):
 //   neighbours -> [ECS: n^k, (Dn/Dt)^k] -> prediction u* = u + dt (nu lap u + g + f/rho), r* = r + dt u*
-//   -> n*, (Dn/Dt)* -> free surface -> PPE (eq. 10) -> u = u* - dt/rho grad p -> [DS] -> r = r* + dt (u - u*)
+//   -> n*, (Dn/Dt)* -> free surface -> PPE (eq. 10) -> u = u* - dt/rho grad p -> [DS on the end-of-step
+//   separation r*_ij + dt (u - u*)_ij] -> r = r* + dt (u - u*)
 //   -> health check.
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
@@ -266,7 +267,13 @@ public:
       for (std::size_t i = 0; i < N; ++i)
         u[i] = kind[i] == std::uint8_t(ParticleKind::Fluid) ? VecT(u_star_[i] - dt / rho[i] * grad_[i]) : u[i];
       if constexpr (Stabilization::active) {
-        stabilization_.correction(v, std::span<const VecT>(u), std::span<const T>(rho), dt, std::span<VecT>(du_));
+        // The positions in v are already r* = r^k + dt u*; what still moves the particles this step is
+        // u - u* (x += dt (u - u*) below). DS must predict the end-of-step separation from that motion:
+        // passing u instead counted the predictor displacement dt u* twice, so DS fired on pairs that
+        // would not have come closer than d_ij and kicked them apart by dt u*_ij too much
+        // (tests/mps/fluid.test.cpp, "DS inside the fluid step...").
+        for (std::size_t i = 0; i < N; ++i) motion_[i] = u[i] - u_star_[i];
+        stabilization_.correction(v, std::span<const VecT>(motion_), std::span<const T>(rho), dt, std::span<VecT>(du_));
         for (std::size_t i = 0; i < N; ++i) u[i] += du_[i];
       }
       for (std::size_t i = 0; i < N; ++i)
@@ -355,6 +362,7 @@ private:
 
   void resize_scratch(std::size_t N) {
     for (auto* v : {&u_star_, &grad_, &du_}) v->resize(N);
+    if constexpr (Stabilization::active) motion_.resize(N);
     for (auto* v : {&n_k_, &rate_k_, &rate_star_, &source_i_}) v->resize(N, T(0));
   }
 
@@ -411,7 +419,7 @@ private:
   neighbor::CellList<D, T> cells_;
   neighbor::NeighborList list_;
   Storage particles_;
-  std::vector<VecT> x_built_, u_star_, grad_, du_;
+  std::vector<VecT> x_built_, u_star_, grad_, du_, motion_;
   std::vector<T> n_k_, rate_k_, rate_star_, source_i_;
   PpeSystem<T> ppe_;
   FreeSurfaceParams<T> surface_{};

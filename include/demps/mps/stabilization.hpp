@@ -62,7 +62,9 @@ public:
   T alpha() const noexcept { return alpha_; }
   T d_ij() const noexcept { return dij_; }
 
-  /// du_i for fluid particles (zero elsewhere) from velocities u at the current positions of v.
+  /// du_i for fluid particles (zero elsewhere). u is the velocity that will still move the particles from
+  /// the positions of v this step: the end-of-step separation is r_ij + dt u_ij. (The fluid calls this
+  /// after the predictor has already moved the particles by dt u*, so it passes u - u*.)
   void correction(const PairView<D, T>& v, std::span<const Vec<D, T>> u, std::span<const T> rho, T dt,
                   std::span<Vec<D, T>> du) const {
     const auto N = static_cast<std::ptrdiff_t>(v.size());
