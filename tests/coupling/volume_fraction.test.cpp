@@ -1,0 +1,90 @@
+// The volume-fraction coupling on water at rest: the projected mixture (eqs. 3-5), a neutrally buoyant
+// grain that stays put, and a grain resting on the floor that feels Archimedes' buoyancy and nothing else.
+#include "coupled_tank.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace demps;
+
+TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (3)-(5)", "[coupling][volume_fraction]") {
+  test::CoupledTank<2> c(0.004, 0.06, 0.06);
+  const double s = 2.0, d = 0.004;
+  c.solver.grains().add(Vec<2, double>(0.03, 0.03), d / 2, s * 1000, Vec<2, double>(0.1, -0.2));
+  auto& fl = c.solver.fluid();
+  const auto u_before = fl.particles().get<field::Velocity>();
+  c.solver.scheme().before_fluid(fl, c.solver.grains());
+  const auto& list = c.solver.scheme().overlaps();
+  const auto& rho = fl.particles().get<mps::field::Density>();
+  const auto& mu = fl.particles().get<mps::field::Viscosity>();
+  const auto& u = fl.particles().get<field::Velocity>();
+  double solid = 0;
+  std::size_t mixed = 0;
+  for (std::size_t i = 0; i < rho.size(); ++i) {
+    const double phi = list.fraction[i];
+    CHECK(rho[i] == Approx(1000 * (1 - phi) + s * 1000 * phi));
+    CHECK(mu[i] == Approx(1e-3));  // mu_s defaults to the liquid's
+    CHECK((u[i] - ((1 - phi) * u_before[i] + phi * Vec<2, double>(0.1, -0.2))).norm() < 1e-14);
+    solid += phi * 0.004 * 0.004;
+    mixed += phi > 0 ? 1 : 0;
+  }
+  CHECK(mixed >= 4);
+  CHECK(solid == Approx(3.14159265358979 * 0.002 * 0.002).epsilon(1e-10));  // the grain's own area
+}
+
+TEST_CASE("a neutrally buoyant grain stays at rest", "[coupling][volume_fraction]") {
+  test::CoupledTank<2> c(0.004, 0.08, 0.08);
+  const Vec<2, double> x0(0.04, 0.04);
+  c.solver.grains().add(x0, 0.002, 1000.0);
+  double drift = 0, wmax = 0, umax = 0;
+  c.solver.run_until(0.3, [&](const auto& s) {
+    const auto& gs = s.grains().storage();
+    drift = std::max(drift, (gs.template get<dem::field::Position>()[0] - x0).norm());
+    wmax = std::max(wmax, gs.template get<dem::field::Velocity>()[0].norm());
+    const auto& k = s.fluid().particles().template get<mps::field::Kind>();
+    const auto& u = s.fluid().particles().template get<field::Velocity>();
+    for (std::size_t i = 0; i < u.size(); ++i)
+      if (k[i] == 0) umax = std::max(umax, u[i].norm());
+  });
+  INFO("largest displacement " << drift / 0.004 << " d, largest speed " << wmax << " m/s, largest fluid speed " << umax);
+  // The water itself is not quite at rest (the start-up transient of the lattice: fluid speeds up to
+  // ~0.08 m/s here); the neutral grain moves less than the water around it and stays within a fraction of
+  // its diameter, while a grain of s = 1.54 sinks many diameters in the same time (below).
+  CHECK(drift < 0.25 * 0.004);
+  CHECK(wmax < 0.5 * umax);
+}
+
+TEST_CASE("a grain heavier than water sinks in the same tank", "[coupling][volume_fraction]") {
+  test::CoupledTank<2> c(0.004, 0.08, 0.08);
+  const Vec<2, double> x0(0.04, 0.06);
+  c.solver.grains().add(x0, 0.002, 1540.0);
+  c.solver.run_until(0.3, [](const auto&) {});
+  const double fall = x0[1] - c.solver.grains().storage().get<dem::field::Position>()[0][1];
+  INFO("fell " << fall / 0.004 << " d");
+  CHECK(fall > 5 * 0.004);
+}
+
+TEST_CASE("a grain resting on the floor feels only the buoyancy", "[coupling][volume_fraction]") {
+  test::CoupledTank<2> c(0.004, 0.08, 0.08);
+  const double r = 0.002, s = 1.54;
+  c.solver.grains().add(Vec<2, double>(0.04, r * 0.999), r, s * 1000);
+  const double buoyancy = 1000 * 9.81 * 3.14159265358979 * r * r;  // rho_l V g, V the disc area
+  Vec<2, double> mean = Vec<2, double>::Zero();
+  int n = 0;
+  c.solver.run_until(0.3, [&](const auto& sv) {
+    if (sv.time() < 0.1) return;
+    mean += sv.grains().storage().template get<dem::field::ExternalForce>()[0];
+    ++n;
+  });
+  mean /= n;
+  INFO("mean fluid force (" << mean[0] << ", " << mean[1] << ") N, buoyancy " << buoyancy << " N");
+  CHECK(mean[1] == Approx(buoyancy).epsilon(0.03));
+  CHECK(std::abs(mean[0]) < 0.01 * buoyancy);
+  // and it stays on the floor: the contact spring (k = 1e3 N/m) carries the submerged weight
+  const auto& gs = c.solver.grains().storage();
+  const double overlap = r - gs.get<dem::field::Position>()[0][1];
+  const double submerged_weight = (s - 1) * buoyancy;
+  const double last = gs.get<dem::field::ExternalForce>()[0][1];
+  INFO("overlap " << overlap << " m, last fluid force " << last << " N");
+  CHECK(overlap == Approx((submerged_weight + buoyancy - last) / 1e3).epsilon(0.05));
+  CHECK(gs.get<dem::field::Velocity>()[0].norm() < 1e-3);
+}
