@@ -4,7 +4,6 @@
 #include "demps/coupling.hpp"
 #include "demps/dem.hpp"
 #include "demps/diagnostics.hpp"
-#include "demps/diagnostics.hpp"
 #include "demps/io.hpp"
 #include "demps/kernel.hpp"
 #include "demps/mps.hpp"
