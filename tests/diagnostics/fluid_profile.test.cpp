@@ -138,3 +138,12 @@ TEST_CASE("fluid profile CSV: the documented columns, NaN for empty bins", "[dia
   CHECK(row1.rfind("1.5,nan,nan,nan,nan,nan,nan,0", 0) == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("fluid profile in float: a large mean does not swamp a small fluctuation", "[diagnostics][fluid_profile]") {
+  // u = 10 +- 1e-3: in float sums the variance 1e-6 would be lost against 100; the double accumulators keep it
+  FluidProfileAccumulator<3, float> acc(VerticalBins<float>(0, 1, 1), 1000.0f);
+  std::vector<Vec<3, float>> x(2, Vec<3, float>(0, 0, 0.5f)), v{Vec<3, float>(10.001f, 0, 0), Vec<3, float>(9.999f, 0, 0)};
+  for (int s = 0; s < 10000; ++s) acc.add_sample(x, v);
+  const double du = (double(10.001f) - double(9.999f)) / 2;
+  CHECK(acc.rows()[0].tke == Approx(0.5 * du * du).epsilon(1e-3));
+}

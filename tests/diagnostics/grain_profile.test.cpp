@@ -202,3 +202,25 @@ TEST_CASE("grain profile refuses unequal spans, bad intervals and negative colli
   CHECK_THROWS_WITH((GrainProfileAccumulator<3, double>(VerticalBins<double>(0, 1, 2), ChannelSection<double>{.length = 1})),
                     Catch::Contains("section.width"));
 }
+
+TEST_CASE("grain profile in float: same code, double accumulators, pi/6 on the lattice", "[diagnostics][grain_profile]") {
+  using V3f = Vec<3, float>;
+  const float d = 3.5e-3f;
+  std::vector<V3f> x, v, f;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 5; ++i) x.emplace_back((i + 0.5f) * d, (j + 0.5f) * d, (k + 0.5f) * d);
+  v.assign(x.size(), V3f(0.25f, 0, 0));
+  f.assign(x.size(), V3f::Zero());
+  const std::vector<float> r(x.size(), d / 2);
+  const std::vector<std::uint8_t> fixed(x.size(), 0);
+  const std::vector<std::int64_t> coll(x.size(), 1);
+  GrainProfileAccumulator<3, float> acc(VerticalBins<float>(0, d, 4),
+                                        ChannelSection<float>{.x_lo = 0, .length = 5 * d, .width = 3 * d});
+  for (int s = 0; s < 1000; ++s) acc.add_sample(x, v, r, fixed, f, f, f, coll, 1e-3f);
+  for (const auto& row : acc.rows()) {
+    CHECK(row.concentration == Approx(pi / 6).epsilon(1e-5));
+    CHECK(row.u_mean == 0.25f);
+    CHECK(row.collision_rate == Approx(1000).epsilon(1e-5));
+  }
+}
