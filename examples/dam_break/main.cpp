@@ -23,8 +23,11 @@ constexpr std::array<std::array<double, 2>, 10> martin_moyce = {{{0.832, 1.217},
 
 struct Case {
   examples::MpsFlags f;
-  double tank_length = 4 * 0.146, tank_height = 3 * 0.146, column_width = 0.146, column_height = 2 * 0.146;
+  // The tank walls are 6 L high: the run-up jet on the far wall climbs about 0.8 m (5.5 L) and the
+  // returning wave overtops a 3 L wall on the left at t = 0.6-0.7 s.
+  double tank_length = 4 * 0.146, tank_height = 6 * 0.146, column_width = 0.146, column_height = 2 * 0.146;
   double depth = 0.146;  // 3D: tank and column extent along y
+  double headroom = 0;   // free space above the tank [m]; 0: one tank height
   double g = 9.81;
   std::vector<std::string> probes;
 };
@@ -69,7 +72,7 @@ void run(const Case& c) {
   size[0] = T(c.tank_length);
   if constexpr (D == 3) size[1] = T(c.depth);
   size[D - 1] = T(c.tank_height);
-  const auto tank = examples::open_tank<Fluid>(size, p, T(c.tank_height));
+  const auto tank = examples::open_tank<Fluid>(size, p, T(c.headroom > 0 ? c.headroom : c.tank_height));
   Fluid fluid(tank.domain(), p);
   scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
   V col = tank.hi;
@@ -154,6 +157,7 @@ int main(int argc, char** argv) {
     cli.add("--column-width", c.column_width, "water column width L [m]").greater_than(0.0).at_most(100.0);
     cli.add("--column-height", c.column_height, "water column height [m]").greater_than(0.0).at_most(100.0);
     cli.add("--depth", c.depth, "3D: tank and column extent along y [m]").greater_than(0.0).at_most(100.0);
+    cli.add("--headroom", c.headroom, "free space above the tank [m] (0: one tank height)").at_least(0.0).at_most(1000.0);
     cli.add("--probe", c.probes, "pressure probe at the wall point x,y[,z] (repeatable)");
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     if (c.column_width > c.tank_length || c.column_height > c.tank_height)
