@@ -66,7 +66,7 @@ public:
   /// centre lies outside [x_lo, x_lo + length), are neither drawn nor visible.
   void find_visible(const ChannelSection<T>& section, std::span<const VecT> x, std::span<const T> radii, T pixel,
                     std::span<std::uint8_t> visible) {
-    section.template validate<3>();
+    section.template validate<2>();  // x_lo and length; the raster does not need the width
     check::non_negative("side_view.pixel", pixel);
     detail::check_length("radii", radii.size(), "positions", x.size());
     detail::check_length("visible", visible.size(), "positions", x.size());
