@@ -1,0 +1,262 @@
+// The paper's case: sheetflow in an inclined open channel, periodic in the flow direction, with side walls,
+// a fixed rough floor, a bed of grains (d = 3.5 mm, s = 1.54, rotation locked, friction interpolated from
+// tan 21 deg in the deposit to tan 14 deg in the sheet layer) and water to a free surface, solved with
+// the DEM-MPS coupling (eqs. 1-23).
+//   sheetflow --out out/sheetflow [--slope 5] [--end-time 4] [--paper-scale] [--vtk]
+// Outputs: timeseries.csv (Fig. 2: cross-section mean grain velocity, mean fluid velocity), profiles.csv
+// (grain profiles, Figs. 5-10), fluid_center.csv and fluid_wall.csv (Figs. 11-13), summary.json with
+// bed_concentration, the steady-state verdict and the projected wall time of the paper-scale run.
+// Plots: /usr/bin/python3 examples/sheetflow/plot.py out/sheetflow
+#include "channel.hpp"
+#include "common/coupled_case.hpp"
+
+#include <demps/diagnostics.hpp>
+#include <demps/io/cli.hpp>
+#include <demps/io/csv_writer.hpp>
+#include <demps/io/run_main.hpp>
+
+#include <cmath>
+#include <numbers>
+
+using namespace demps;
+using sheetflow::V;
+
+namespace {
+struct Options {
+  std::string out = "out/sheetflow", variant = "hl-hs-ecs-ds";
+  double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
+  double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
+  double end_time = 4, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
+  double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328;
+  double band_d = 3, vtk_every = 0.05;
+  int threads = 0;
+  std::uint64_t seed = 2024;
+  bool paper_scale = false, vtk = false, quiet = false;
+};
+
+using Law = dem::LinearSpringDashpot<dem::HeightInterpolatedFriction>;
+using Grains = dem::Grains<3, double, Law, dem::LockedRotation, dem::FluidForcing>;
+
+template <class Fluid>
+void run(const Options& o) {
+  using Solver = Coupled<Fluid, Grains, coupling::VolumeFraction>;
+  const double g = 9.81, rho_l = 1000, theta = o.slope * std::numbers::pi / 180;
+  sheetflow::ChannelSize c;
+  c.d = o.d;
+  c.length = o.length_d * o.d;
+  c.width = o.width_d * o.d;
+  c.bed = o.bed_d * o.d;
+  c.water = o.water_d * o.d;
+
+  typename Grains::LawParameters lp;
+  lp.stiffness = o.stiffness;
+  lp.restitution = o.restitution;
+  lp.friction.mu_deposit = o.mu_deposit;
+  lp.friction.mu_sheet = o.mu_sheet;
+  std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
+  const sheetflow::Bed bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time);
+  // the paper's friction band: tan 21 deg at and below the deposit, tan 14 deg from the bed surface up
+  lp.friction.height_deposit = bed.top - o.band_d * o.d;
+  lp.friction.height_sheet = bed.top;
+  const double surface = bed.top + c.water;
+
+  scene::TankSpec<3, double> tank;
+  tank.hi = V(c.length, c.width, surface);
+  tank.l0 = o.l0;
+  tank.re = o.l0 * mps::default_re_over_l0<Fluid>;
+  tank.periodic = {true, false, false};
+  tank.headroom = 0.5 * surface;
+  const V gravity(g * std::sin(theta), 0, -g * std::cos(theta));
+  typename Fluid::Params fp;
+  fp.l0 = o.l0;
+  fp.re_over_l0 = mps::default_re_over_l0<Fluid>;
+  fp.density = rho_l;
+  fp.viscosity = 1e-3;
+  fp.gravity = gravity;
+  fp.dt_max = 0.2 * o.l0 / 0.5;
+  typename Grains::Parameters gp;
+  gp.gravity = gravity;
+  Solver solver(tank.domain(), fp, gp, lp);
+  auto& fluid = solver.fluid();
+  auto& grains = solver.grains();
+  scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
+  scene::build_fluid_block(V::Zero().eval(), tank.hi, o.l0, [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
+  for (std::size_t i = 0; i < bed.x.size(); ++i) grains.add(bed.x[i], o.d / 2, o.s * rho_l, V::Zero(), bed.fixed[i] != 0);
+  grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitZ()));
+  grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitY()));
+  grains.add_plane(dem::Plane<3, double>(V(0, c.width, 0), -V::UnitY()));
+  const std::size_t n_fluid = fluid.count(mps::ParticleKind::Fluid), n_grains = grains.size();
+  std::printf("sheetflow: %zu grains (bed top %.4f m, packing %.3f), %zu fluid + %zu wall/dummy particles, slope %.3g deg\n",
+              n_grains, bed.top, bed.packing, n_fluid, fluid.particles().size() - n_fluid, o.slope);
+
+  // diagnostics
+  const double sample_start = o.sample_start >= 0 ? o.sample_start : 0.5 * o.end_time;
+  const int nbins = int(std::ceil(surface / (0.5 * o.d)));
+  const diagnostics::VerticalBins<double> bins(0.0, 0.5 * o.d, nbins);
+  diagnostics::ChannelSection<double> section;
+  section.length = c.length;
+  section.width = c.width;
+  diagnostics::GrainProfileAccumulator<3, double> grain_prof(bins, section);
+  diagnostics::FluidProfileAccumulator<3, double> fluid_centre(
+      bins, rho_l, diagnostics::SpanwiseBand<double>{0.5 * c.width - 1.5 * o.l0, 0.5 * c.width + 1.5 * o.l0});
+  diagnostics::FluidProfileAccumulator<3, double> fluid_wall(bins, rho_l,
+                                                             diagnostics::SpanwiseBand<double>{0.0, 1.5 * o.l0});
+  diagnostics::SteadyStateDetector<double> steady(diagnostics::SteadyStateParameters<double>{
+      std::size_t(std::max(10L, std::lround(1.0 / o.sample_every))), 0.05, 0.01});
+  std::vector<double> ts, u_grain, u_fluid, ke;
+  std::vector<std::int64_t> last_collisions(n_grains, 0), dcoll(n_grains, 0);
+  std::vector<V> gravity_force(n_grains);
+  double last_sample = 0, next_sample = 0, output_seconds = 0;
+  examples::CoupledVtk vtk(o.vtk, o.out, o.vtk_every);
+  io::ProgressOptions po;
+  po.end_time = o.end_time;
+  po.quiet = o.quiet;
+  io::ProgressLine progress(po);
+  Stopwatch wall;
+  solver.fluid().initialize();
+  vtk.maybe_write(solver, output_seconds);
+  auto sample = [&](const Solver& sv) {
+    const auto& gs = sv.grains().storage();
+    const auto& vg = gs.template get<dem::field::Velocity>();
+    const auto& fxd = gs.template get<dem::field::Fixed>();
+    const auto& id = gs.template get<dem::field::Id>();
+    const auto& coll = gs.template get<dem::field::Collisions>();
+    const double t = double(sv.time());
+    ts.push_back(t);
+    u_grain.push_back(double(diagnostics::cross_section_mean_velocity<3, double>(vg, fxd)));
+    const auto& fk = sv.fluid().particles().template get<mps::field::Kind>();
+    const auto& fu = sv.fluid().particles().template get<field::Velocity>();
+    double uf = 0;
+    std::size_t nf = 0;
+    for (std::size_t i = 0; i < fu.size(); ++i)
+      if (fk[i] == 0) {
+        uf += fu[i][0];
+        ++nf;
+      }
+    u_fluid.push_back(uf / double(std::max<std::size_t>(nf, 1)));
+    ke.push_back(double(sv.grains().kinetic_energy()));
+    steady.add(u_grain.back());
+    for (std::size_t i = 0; i < vg.size(); ++i) {  // collisions since the last sample, by id (the DEM re-sorts)
+      const auto k = std::size_t(id[i]);
+      dcoll[i] = coll[i] - last_collisions[k];
+      last_collisions[k] = coll[i];
+      gravity_force[i] = sv.grains().gravity_force(Index(i));
+    }
+    if (t >= sample_start && t > last_sample) {
+      grain_prof.add_sample(gs.template get<dem::field::Position>(), vg, gs.template get<dem::field::Radius>(), fxd,
+                            gs.template get<dem::field::ContactForce>(), gs.template get<dem::field::ExternalForce>(),
+                            gravity_force, dcoll, t - last_sample);
+      const auto& fx = sv.fluid().particles().template get<field::Position>();
+      fluid_centre.add_sample(fx, fu, fk);
+      fluid_wall.add_sample(fx, fu, fk);
+    }
+    last_sample = t;
+  };
+  solver.run_until(o.end_time, [&](const Solver& sv) {
+    if (double(sv.time()) >= next_sample) {
+      ScopedTimer t(output_seconds);
+      sample(sv);
+      next_sample += o.sample_every;
+    }
+    vtk.maybe_write(sv, output_seconds);
+    progress.update(sv.steps(), double(sv.time()),
+                    fmt::format("u_grain {:+.3f} m/s  PPE {} it  DEM x{}", u_grain.empty() ? 0.0 : u_grain.back(),
+                                sv.fluid().last_ppe().iterations, sv.last_substeps()));
+  });
+  progress.finish();
+  const double wall_s = wall.seconds();
+
+  const std::filesystem::path out(o.out);
+  {
+    ScopedTimer t(output_seconds);
+    io::CsvTable::from_columns({"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"}, ts, u_grain, u_fluid, ke)
+        .write(out / "timeseries.csv");
+    if (grain_prof.samples() > 0) {
+      grain_prof.write_csv(out / "profiles.csv");
+      fluid_centre.write_csv(out / "fluid_center.csv");
+      fluid_wall.write_csv(out / "fluid_wall.csv");
+    }
+  }
+  const auto verdict = steady.verdict();
+  double bed_c = std::numeric_limits<double>::quiet_NaN();
+  if (grain_prof.samples() > 0) {
+    const auto rows = grain_prof.rows();
+    bed_c = double(diagnostics::bed_concentration<double>(rows, diagnostics::BedConcentrationParameters<double>{}).concentration);
+  }
+  // the paper-scale projection: the same cost per particle-step and grain-step, the paper's counts, the
+  // same mean dt and DEM sub-steps per fluid step (a first-order estimate; docs/results/sheetflow.md)
+  const double steps = double(solver.steps()), mean_dt = double(solver.time()) / std::max(steps, 1.0);
+  const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps());
+  const auto& ct = solver.timings();
+  const double fluid_cost = ct.fluid / std::max(steps * fluid_total, 1.0);
+  const double dem_cost = ct.dem / std::max(dem_steps * double(n_grains), 1.0);
+  const double coupling_cost = ct.coupling / std::max(steps * fluid_total, 1.0);
+  const double paper_fluid = 123462.0 * fluid_total / double(std::max<std::size_t>(n_fluid, 1)), paper_grains = 98318;
+  const double paper_steps = 30.0 / mean_dt, paper_substeps = dem_steps / std::max(steps, 1.0);
+  const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
+
+  auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
+  sum.metric("bed_concentration", bed_c)
+      .metric("steady", verdict.steady ? 1.0 : 0.0)
+      .metric("steady_relative_change", double(verdict.relative_change))
+      .metric("u_grain_mean_last", double(verdict.mean_last))
+      .metric("bed_top", bed.top)
+      .metric("bed_packing_poured", bed.packing)
+      .metric("profile_samples", double(grain_prof.samples()))
+      .metric("particle_steps_per_s", (fluid_total + double(n_grains)) * steps / wall_s)
+      .metric("projected_paper_scale_30s_hours", projected / 3600);
+  sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
+      .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
+      .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("restitution", o.restitution)
+      .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("paper_scale", o.paper_scale)
+      .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
+  std::printf("sheetflow: u_grain %.4f m/s (steady: %s, change %.3g), bed concentration %.3f; projected paper-scale "
+              "30 s run on this machine: %.1f h\n",
+              double(verdict.mean_last), verdict.steady ? "yes" : "no", double(verdict.relative_change), bed_c,
+              projected / 3600);
+  io::finish_run(sum, o.out);
+}
+
+int main_impl(int argc, char** argv) {
+  Options o;
+  io::CommandLine cli("sheetflow", "sheetflow in an inclined periodic open channel (DEM-MPS)");
+  cli.add("--out", o.out, "output directory");
+  cli.add("--slope", o.slope, "channel slope [deg]").at_least(0.0).less_than(90.0);
+  cli.add("--d", o.d, "grain diameter [m]").greater_than(0.0).at_most(0.1);
+  cli.add("--s", o.s, "grain specific density").greater_than(0.0).at_most(20.0);
+  cli.add("--l0", o.l0, "fluid particle spacing [m]").greater_than(0.0).at_most(0.1);
+  cli.add("--length", o.length_d, "channel length in grain diameters").at_least(4.0).at_most(1000.0);
+  cli.add("--width", o.width_d, "channel width in grain diameters").at_least(4.0).at_most(1000.0);
+  cli.add("--bed", o.bed_d, "bed depth in grain diameters").at_least(3.0).at_most(1000.0);
+  cli.add("--water", o.water_d, "water depth above the bed in grain diameters").at_least(1.0).at_most(1000.0);
+  cli.add("--end-time", o.end_time, "simulated time [s]").greater_than(0.0).at_most(1e4);
+  cli.add("--sample-start", o.sample_start, "start of the profile averaging [s] (negative: half the end time)").at_most(1e4);
+  cli.add("--sample-every", o.sample_every, "simulated time between samples [s]").greater_than(0.0).at_most(10.0);
+  cli.add("--settle-time", o.settle_time, "DEM-only settling of the poured bed [s]").greater_than(0.0).at_most(100.0);
+  cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
+  cli.add("--restitution", o.restitution, "grain restitution coefficient").greater_than(0.0).at_most(1.0);
+  cli.add("--mu-deposit", o.mu_deposit, "friction in the deposit (tan 21 deg)").at_least(0.0).at_most(10.0);
+  cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);
+  cli.add("--friction-band", o.band_d, "depth of the friction interpolation band below the bed top [d]").greater_than(0.0).at_most(100.0);
+  cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--paper-scale", o.paper_scale, "the paper's size: 20 cm wide, ~98k grains, ~123k fluid particles");
+  cli.add("--seed", o.seed, "random seed of the pour");
+  cli.add("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
+  cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");
+  cli.add("--vtk-every", o.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
+  cli.add("--quiet", o.quiet, "no progress line");
+  if (cli.parse(argc, argv) == io::ParseResult::help) return 0;
+  if (o.paper_scale) {  // 20 cm wide; length, bed and water depth sized to the paper's particle counts
+    o.width_d = 0.2 / o.d;
+    o.length_d = 46;
+    o.bed_d = 33;
+    o.water_d = 14;
+  }
+  parallel::set_threads(o.threads);
+  std::filesystem::create_directories(o.out);
+  examples::dispatch_coupled_fluid(o.variant, [&]<class Fluid>() { run<Fluid>(o); });
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) { return io::run_main(argc, argv, main_impl); }
