@@ -25,7 +25,7 @@ struct CoupledTank {
   static scene::TankSpec<D, T> spec(T width, T water, T l0) {
     scene::TankSpec<D, T> s;
     s.hi = V::Constant(width);
-    s.hi[D - 1] = water;
+    s.hi[D - 1] = T(1.5) * water;
     s.l0 = l0;
     s.re = l0 * T(3.1);
     s.headroom = T(0.5) * water;
@@ -44,19 +44,22 @@ struct CoupledTank {
     p.gravity = -g * V::Unit(D - 1);
     return p;
   }
-  static typename Grains::LawParameters law_params() {
+  static typename Grains::LawParameters law_params(T stiffness = T(1e3)) {
     typename Grains::LawParameters p;
-    p.stiffness = 1e3;
+    p.stiffness = stiffness;
     p.restitution = 0.5;
     p.friction.mu = 0.4;
     return p;
   }
 
-  CoupledTank(T l0_, T width_, T water_)
+  /// water fills [0, width]^(D-1) x [0, water]; the tank walls rise to 1.5 x water (headroom above).
+  CoupledTank(T l0_, T width_, T water_, T stiffness = T(1e3))
       : l0(l0_), width(width_), water(water_), tank(spec(width_, water_, l0_)),
-        solver(tank.domain(), fluid_params(l0_), grain_params(), law_params()) {
+        solver(tank.domain(), fluid_params(l0_), grain_params(), law_params(stiffness)) {
     scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { solver.fluid().add(x, k); });
-    scene::build_fluid_block(V::Zero().eval(), tank.hi, l0, [&](const V& x) { solver.fluid().add(x, mps::ParticleKind::Fluid); });
+    V top = tank.hi;
+    top[D - 1] = water;
+    scene::build_fluid_block(V::Zero().eval(), top, l0, [&](const V& x) { solver.fluid().add(x, mps::ParticleKind::Fluid); });
     for (int a = 0; a < D; ++a) {
       V n = V::Zero();
       n[a] = 1;
