@@ -103,7 +103,10 @@ void run(const Options& o) {
                                                              diagnostics::SpanwiseBand<double>{0.0, 1.5 * o.l0});
   diagnostics::SteadyStateDetector<double> steady(diagnostics::SteadyStateParameters<double>{
       std::size_t(std::max(10L, std::lround(1.0 / o.sample_every))), 0.05, 0.01});
-  std::vector<double> ts, u_grain, u_fluid, ke;
+  double u_grain_now = std::numeric_limits<double>::quiet_NaN();
+  // the time series is appended as the run goes (a run stopped by a failure keeps what it had)
+  io::CsvAppender series(std::filesystem::path(o.out) / "timeseries.csv",
+                         {"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"});
   std::vector<std::int64_t> last_collisions(n_grains, 0), dcoll(n_grains, 0);
   std::vector<V> gravity_force(n_grains);
   double last_sample = 0, next_sample = 0, output_seconds = 0;
@@ -122,8 +125,7 @@ void run(const Options& o) {
     const auto& id = gs.template get<dem::field::Id>();
     const auto& coll = gs.template get<dem::field::Collisions>();
     const double t = double(sv.time());
-    ts.push_back(t);
-    u_grain.push_back(double(diagnostics::cross_section_mean_velocity<3, double>(vg, fxd)));
+    u_grain_now = double(diagnostics::cross_section_mean_velocity<3, double>(vg, fxd));
     const auto& fk = sv.fluid().particles().template get<mps::field::Kind>();
     const auto& fu = sv.fluid().particles().template get<field::Velocity>();
     double uf = 0;
@@ -133,9 +135,8 @@ void run(const Options& o) {
         uf += fu[i][0];
         ++nf;
       }
-    u_fluid.push_back(uf / double(std::max<std::size_t>(nf, 1)));
-    ke.push_back(double(sv.grains().kinetic_energy()));
-    steady.add(u_grain.back());
+    steady.add(u_grain_now);
+    series.row({t, u_grain_now, uf / double(std::max<std::size_t>(nf, 1)), double(sv.grains().kinetic_energy())});
     for (std::size_t i = 0; i < vg.size(); ++i) {  // collisions since the last sample, by id (the DEM re-sorts)
       const auto k = std::size_t(id[i]);
       dcoll[i] = coll[i] - last_collisions[k];
@@ -160,7 +161,7 @@ void run(const Options& o) {
     }
     vtk.maybe_write(sv, output_seconds);
     progress.update(sv.steps(), double(sv.time()),
-                    fmt::format("u_grain {:+.3f} m/s  PPE {} it  DEM x{}", u_grain.empty() ? 0.0 : u_grain.back(),
+                    fmt::format("u_grain {:+.3f} m/s  PPE {} it  DEM x{}", u_grain_now,
                                 sv.fluid().last_ppe().iterations, sv.last_substeps()));
   });
   progress.finish();
@@ -169,8 +170,6 @@ void run(const Options& o) {
   const std::filesystem::path out(o.out);
   {
     ScopedTimer t(output_seconds);
-    io::CsvTable::from_columns({"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"}, ts, u_grain, u_fluid, ke)
-        .write(out / "timeseries.csv");
     if (grain_prof.samples() > 0) {
       grain_prof.write_csv(out / "profiles.csv");
       fluid_centre.write_csv(out / "fluid_center.csv");
