@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace demps;
 
 namespace {
@@ -17,7 +19,8 @@ T max_gradient_error(const test::Lattice<D, T>& L, const G& g, const kernel::Wen
   std::vector<T> p(L.x.size());
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = T(3) + c.dot(L.x[i]);
   std::vector<Vec<D, T>> grad(L.x.size());
-  g.gradient(k, L.view(), std::span<const T>(p), std::span<Vec<D, T>>(grad));
+  const std::vector<std::uint8_t> surface(L.x.size(), 0);
+  g.gradient(k, L.view(), std::span<const T>(p), std::span<const std::uint8_t>(surface), std::span<Vec<D, T>>(grad));
   T worst = 0;
   if (interior_only) {
     for (std::size_t i : L.interior) worst = std::max(worst, (grad[i] - c).norm() / c.norm());
@@ -55,11 +58,12 @@ TEST_CASE("standard gradient is exact for linear fields only on the regular latt
   const Vec<2, double> c(2.0, -1.0);
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = c.dot(L.x[i]);
   std::vector<Vec<2, double>> g(L.x.size());
-  mps::StandardGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<Vec<2, double>>(g));
+  const std::vector<std::uint8_t> none(L.x.size(), 0);
+  mps::StandardGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<const std::uint8_t>(none), std::span<Vec<2, double>>(g));
   for (std::size_t i : L.interior) CHECK((g[i] - c).norm() < 1e-12);
   // A constant field has zero gradient with either scheme.
   std::fill(p.begin(), p.end(), 5.0);
-  mps::StandardGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<Vec<2, double>>(g));
+  mps::StandardGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<const std::uint8_t>(none), std::span<Vec<2, double>>(g));
   for (const auto& gi : g) CHECK(gi.norm() == 0.0);
 }
 
@@ -75,9 +79,43 @@ TEST_CASE("gradients skip dummy neighbours and are zero at fixed particles", "[m
   const Vec<2, double> c(0.5, 4.0);
   for (std::size_t i = 0; i < p.size(); ++i) p[i] = L.kind[i] ? -1e6 : c.dot(L.x[i]);  // dummy p must not leak in
   std::vector<Vec<2, double>> g(L.x.size());
-  mps::CorrectedGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<Vec<2, double>>(g));
+  const std::vector<std::uint8_t> none(L.x.size(), 0);
+  mps::CorrectedGradient<2, double>(ref).gradient(k, L.view(), std::span<const double>(p), std::span<const std::uint8_t>(none), std::span<Vec<2, double>>(g));
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (L.kind[i]) CHECK(g[i].norm() == 0.0);
     else CHECK((g[i] - c).norm() < 1e-9 * c.norm());
   }
+}
+
+TEST_CASE("stabilised GC: exact for linear fields in the regular interior, standard next to the free surface",
+          "[mps][gradient]") {
+  const double l0 = 1.0;
+  const auto L = test::make_lattice<2, double>(16, l0, 0.0, 3.1);
+  const kernel::Wendland<2, double> k(3.1);
+  const auto ref = kernel::lattice_reference(k, l0);
+  std::vector<double> p(L.x.size());
+  const Vec<2, double> c(0.5, -4.0);
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = 100.0 + c.dot(L.x[i]);
+  // The top row is the free surface.
+  std::vector<std::uint8_t> surface(L.x.size(), 0);
+  for (std::size_t i = 0; i < L.x.size(); ++i) surface[i] = L.x[i][1] > 14.5 ? 1 : 0;
+  const auto span_p = std::span<const double>(p);
+  const auto span_s = std::span<const std::uint8_t>(surface);
+  std::vector<Vec<2, double>> gs(L.x.size()), gstd(L.x.size());
+  mps::StabilizedCorrectedGradient<2, double>(ref).gradient(k, L.view(), span_p, span_s, std::span<Vec<2, double>>(gs));
+  mps::StandardGradient<2, double>(ref).gradient(k, L.view(), span_p, span_s, std::span<Vec<2, double>>(gstd));
+  int inner = 0, near_surface = 0;
+  for (std::size_t i = 0; i < L.x.size(); ++i) {
+    if (mps::StabilizedCorrectedGradient<2, double>::inner(k, L.view(), span_s, i)) {
+      ++inner;
+      // GC with p^_i: where the support is symmetric the p^_i term cancels and the gradient is exact. At
+      // the other lattice edges (walls in a tank) it does not cancel: (p_i - p^_i) C_i sum r_ij w_ij / r^2.
+      if (std::find(L.interior.begin(), L.interior.end(), i) != L.interior.end()) CHECK((gs[i] - c).norm() < 1e-9 * c.norm());
+    } else {
+      ++near_surface;  // the surface row and the rows within re of it: the standard (repulsive) form
+      CHECK((gs[i] - gstd[i]).norm() == 0.0);
+    }
+  }
+  CHECK(inner > 0);
+  CHECK(near_surface >= 4 * 16);  // the surface row and the three rows within re = 3.1 l0 below it
 }

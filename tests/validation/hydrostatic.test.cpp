@@ -1,8 +1,10 @@
-// Long run (label: validation): the hydrostatic tank with the composition that is stable at the free
-// surface (HL + HS + ECS + standard gradient + DS) against the targets of issue 3: rho g H within 1 % and
-// bottom pressure noise below 2 % of rho g H, over 1 s. Measured 2026-12-12: mean 1.020 (FAILS the 1 %
-// target), noise 0.0074 (passes) - see docs/results/mps.md. The paper's GC variant is measured by
-// examples/hydrostatic and reported in docs/results/mps.md (it does not pass yet).
+// Long run (label: validation): the hydrostatic tank (0.2 m x 0.1 m water, l0 = 10 mm) against the targets
+// of issue 3: rho g H within 1 % and bottom pressure noise below 2 % of rho g H, over 0.5-1 s.
+// Measured 2026-12-12 (docs/results/mps.md), one thread:
+//   hl-hs-ecs-ds (standard gradient)      mean 1.0156 (FAILS the 1 % target), noise 0.0045
+//   enhanced (stabilised GC)              mean 1.0112 (FAILS by 0.1 %),       noise 0.0098
+//   enhanced before the stabilised GC     mean 0.976,                          noise 0.098 (FAILED both)
+// In the 0.48 m tank of examples/hydrostatic (2 s) the enhanced variant meets both: 1.0027, noise 0.0021.
 #include "../mps/tank_fixture.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,8 +14,9 @@
 
 using namespace demps;
 
-TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[validation][mps][hydrostatic]") {
-  using F = mps::HlHsEcsDsFluid<2, double>;
+TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[validation][mps][hydrostatic]",
+                   (mps::HlHsEcsDsFluid<2, double>), (mps::EnhancedFluid<2, double>)) {
+  using F = TestType;
   test::Tank<F> tank(0.2, 0.1, 0.01);
   std::vector<double> series;
   tank.fluid.run_until(1.0, [&](const F& f) {
@@ -23,7 +26,7 @@ TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[validation][
   double var = 0;
   for (double s : series) var += (s - mean) * (s - mean);
   const double noise = std::sqrt(var / double(series.size()));
-  INFO("p_bottom/(rho g H) = " << mean << ", noise " << noise);
+  INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise);
   CHECK(mean == Approx(1.0).epsilon(0.01));
   CHECK(noise < 0.02);
 }

@@ -6,7 +6,7 @@
 //       demps::mps::HigherOrderLaplacian,     // HL  (eq. 12)
 //       demps::mps::HigherOrderSource,        // HS  (eq. 13)
 //       demps::mps::ErrorCompensation,        // ECS (eq. 11)
-//       demps::mps::CorrectedGradient,        // GC  (eqs. 14-15)
+//       demps::mps::StabilizedCorrectedGradient, // GC  (eqs. 14-15, with p^_i, standard at the surface)
 //       demps::mps::DynamicStabilization>;    // DS  (eqs. 16-18)
 //
 // One step (projection method of Chorin 1968 as MPS uses it; docs/theory/mps.md gives the derivation):
@@ -263,7 +263,8 @@ public:
     {
       ScopedTimer t(timings_.correction);
       const auto v = view();
-      gradient_.gradient(kernel_, v, std::span<const T>(p), std::span<VecT>(grad_));
+      gradient_.gradient(kernel_, v, std::span<const T>(p),
+                         std::span<const std::uint8_t>(particles_.template get<field::Surface>()), std::span<VecT>(grad_));
       for (std::size_t i = 0; i < N; ++i)
         u[i] = kind[i] == std::uint8_t(ParticleKind::Fluid) ? VecT(u_star_[i] - dt / rho[i] * grad_[i]) : u[i];
       if constexpr (Stabilization::active) {

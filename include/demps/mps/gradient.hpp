@@ -1,6 +1,6 @@
 #pragma once
-// Pressure-gradient schemes (policy role: Gradient). Both sum over fluid and wall neighbours (dummy
-// particles carry no pressure) with r_ij = r_j - r_i:
+// Pressure-gradient schemes (policy role: Gradient). All sum over fluid and wall neighbours (dummy
+// particles carry no pressure) with r_ij = r_j - r_i, and see the free-surface flags of the step:
 // Standard (Koshizuka & Oka 1996), with the local minimum p^_i = min(p_i, p_j) that keeps the pair force
 //   repulsive:  <grad p>_i = (D/n0) sum (p_j - p^_i) r_ij w_ij / r_ij^2
 // Gradient-corrected GC (Khayyer & Gotoh 2011; eqs. 14-15 of the paper):
@@ -10,6 +10,16 @@
 //   the reading that makes GC exact, which tests/mps/gradient.test.cpp checks to round-off on perturbed
 //   lattices. Where the matrix is ill-conditioned (a particle with neighbours on one side only, smallest
 //   eigenvalue below gc_min_eigenvalue of the largest) C_i falls back to the identity.
+// Stabilised GC (what the enhanced variant uses; docs/theory/mps.md "GC at the free surface"):
+//   inner particles (not on the surface, no surface neighbour): C_i applied to the minimum-pressure form,
+//     <grad p>_i = (D/n0) sum (p_j - p^_i) C_i r_ij w_ij / r_ij^2   (Khayyer & Gotoh's GC with p^_i)
+//   surface particles and their neighbours: the standard gradient above.
+//   Plain GC is neither antisymmetric nor repulsive pair by pair: a top-row particle of a tank at rest
+//   develops an exponentially growing vertical velocity, and the flow it starts fills the tank (pressure
+//   noise 25-37 % of rho g H). With p^_i every pair term pushes i away from j before C_i rotates it, and at
+//   the one-sided surface support, where C_i is largest and least trustworthy, the standard repulsive form
+//   is used. On a regular lattice the p^_i term vanishes (sum r_ij w_ij = 0), so the inner gradient of a
+//   linear field stays exact there.
 #include "demps/core/types.hpp"
 #include "demps/kernel/kernel_concept.hpp"
 #include "demps/kernel/lattice_reference.hpp"
@@ -18,6 +28,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <concepts>
+#include <cstdint>
 #include <span>
 
 namespace demps::mps {
@@ -26,8 +37,9 @@ template <class G, class K>
 concept GradientScheme = kernel::Kernel<K> &&
   std::constructible_from<G, const kernel::LatticeReference<typename K::scalar>&> &&
   requires(const G g, const K k, const PairView<K::dim, typename K::scalar>& v,
-           std::span<const typename K::scalar> p, std::span<Vec<K::dim, typename K::scalar>> out) {
-    g.gradient(k, v, p, out);
+           std::span<const typename K::scalar> p, std::span<const std::uint8_t> surface,
+           std::span<Vec<K::dim, typename K::scalar>> out) {
+    g.gradient(k, v, p, surface, out);
     { G::name } -> std::convertible_to<const char*>;
   };
 
@@ -48,6 +60,36 @@ void for_fluid_particles(const PairView<D, T>& v, std::span<Vec<D, T>> out, G&& 
 }
 }  // namespace detail
 
+namespace detail {
+/// min(p_i, p_j) over i and its pressure-carrying neighbours.
+template <int D, Scalar T, kernel::Kernel K>
+T local_min_pressure(const K& k, const PairView<D, T>& v, std::span<const T> p, std::size_t i) {
+  T pmin = p[i];
+  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>&, T) {
+    if (carries_pressure(v.kind_of(j))) pmin = std::min(pmin, p[j]);
+  });
+  return pmin;
+}
+/// sum (p_j - p_ref) r_ij w_ij / r_ij^2 over the pressure-carrying neighbours of i (unscaled).
+template <int D, Scalar T, kernel::Kernel K>
+Vec<D, T> pressure_pair_sum(const K& k, const PairView<D, T>& v, std::span<const T> p, std::size_t i, T p_ref) {
+  Vec<D, T> g = Vec<D, T>::Zero();
+  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+    if (carries_pressure(v.kind_of(j))) g += (p[j] - p_ref) * k.w(r) / (r * r) * d;
+  });
+  return g;
+}
+/// The GC moment matrix (D/n0) sum r_ij (x) r_ij w_ij / r_ij^2 over the pressure-carrying neighbours.
+template <int D, Scalar T, kernel::Kernel K>
+Mat<D, T> gc_moment(const K& k, const PairView<D, T>& v, std::size_t i, T scale) {
+  Mat<D, T> M = Mat<D, T>::Zero();
+  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+    if (carries_pressure(v.kind_of(j))) M.noalias() += k.w(r) / (r * r) * d * d.transpose();
+  });
+  return scale * M;
+}
+}  // namespace detail
+
 template <int D, Scalar T>
   requires SpatialDimension<D>
 class StandardGradient {
@@ -55,19 +97,12 @@ public:
   static constexpr const char* name = "standard";
   explicit StandardGradient(const kernel::LatticeReference<T>& ref) : scale_(T(D) / ref.n0) {}
 
-  /// Gradient at fluid particles; other entries are set to zero.
+  /// Gradient at fluid particles; other entries are set to zero. The surface flags are not used.
   template <kernel::Kernel K>
-  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<Vec<D, T>> out) const {
+  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t>,
+                std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      T pmin = p[i];
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>&, T) {
-        if (detail::carries_pressure(v.kind_of(j))) pmin = std::min(pmin, p[j]);
-      });
-      Vec<D, T> g = Vec<D, T>::Zero();
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-        if (detail::carries_pressure(v.kind_of(j))) g += (p[j] - pmin) * k.w(r) / (r * r) * d;
-      });
-      return Vec<D, T>(scale_ * g);
+      return Vec<D, T>(scale_ * detail::pressure_pair_sum(k, v, p, i, detail::local_min_pressure(k, v, p, i)));
     });
   }
 
@@ -84,19 +119,12 @@ public:
   static constexpr T gc_min_eigenvalue = T(0.05);
   explicit CorrectedGradient(const kernel::LatticeReference<T>& ref) : scale_(T(D) / ref.n0) {}
 
+  /// Eq. (14) as printed (p_j - p_i), everywhere. The surface flags are not used.
   template <kernel::Kernel K>
-  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<Vec<D, T>> out) const {
+  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t>,
+                std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      Mat<D, T> M = Mat<D, T>::Zero();
-      Vec<D, T> g = Vec<D, T>::Zero();
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-        if (!detail::carries_pressure(v.kind_of(j))) return;
-        const T wr2 = k.w(r) / (r * r);
-        M.noalias() += wr2 * d * d.transpose();
-        g += (p[j] - p[i]) * wr2 * d;
-      });
-      M *= scale_;
-      return Vec<D, T>(scale_ * correction(M) * g);  // eq. (14)
+      return Vec<D, T>(scale_ * correction(detail::gc_moment(k, v, i, scale_)) * detail::pressure_pair_sum(k, v, p, i, p[i]));
     });
   }
 
@@ -107,6 +135,39 @@ public:
     const auto ev = es.eigenvalues();
     if (!(ev.minCoeff() > gc_min_eigenvalue * ev.maxCoeff()) || !(ev.maxCoeff() > T(0))) return Mat<D, T>::Identity();
     return M.inverse();
+  }
+
+private:
+  T scale_;
+};
+
+/// GC with the local minimum pressure at inner particles, the standard gradient at surface particles and
+/// their neighbours (see the header comment). `surface` holds the free-surface flags of the step.
+template <int D, Scalar T>
+  requires SpatialDimension<D>
+class StabilizedCorrectedGradient {
+public:
+  static constexpr const char* name = "GCmin";
+  explicit StabilizedCorrectedGradient(const kernel::LatticeReference<T>& ref) : scale_(T(D) / ref.n0) {}
+
+  /// True when neither i nor any pressure-carrying neighbour of i is a free-surface particle.
+  template <kernel::Kernel K>
+  static bool inner(const K& k, const PairView<D, T>& v, std::span<const std::uint8_t> surface, std::size_t i) {
+    bool in = !surface[i];
+    v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>&, T) {
+      if (detail::carries_pressure(v.kind_of(j)) && surface[j]) in = false;
+    });
+    return in;
+  }
+
+  template <kernel::Kernel K>
+  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t> surface,
+                std::span<Vec<D, T>> out) const {
+    detail::for_fluid_particles(v, out, [&](std::size_t i) {
+      const Vec<D, T> g = scale_ * detail::pressure_pair_sum(k, v, p, i, detail::local_min_pressure(k, v, p, i));
+      if (!inner(k, v, surface, i)) return g;
+      return Vec<D, T>(CorrectedGradient<D, T>::correction(detail::gc_moment(k, v, i, scale_)) * g);
+    });
   }
 
 private:

@@ -3,7 +3,10 @@
 //   standard   : Koshizuka & Oka (1996) MPS: KO kernel, standard Laplacian and source, standard gradient
 //   hl-hs-ecs  : Wendland, HL + HS + ECS, standard gradient, no DS
 //   hl-hs-ecs-ds: the same with DS (the most stable composition at the free surface so far)
-//   enhanced   : Wendland + HL + HS + ECS + GC + DS, the paper's liquid solver
+//   enhanced   : Wendland + HL + HS + ECS + GC + DS, the paper's liquid solver, with GC in its stabilised form
+//                (p^_i, inner particles only; gradient.hpp, docs/theory/mps.md)
+//   PlainGcFluid: the same with GC exactly as printed (p_j - p_i everywhere); unstable at the free surface,
+//                kept for comparison (tests/mps/fluid.test.cpp)
 #include "demps/kernel/koshizuka_oka.hpp"
 #include "demps/kernel/wendland.hpp"
 #include "demps/mps/fluid.hpp"
@@ -28,7 +31,11 @@ using HlHsEcsDsFluid = Fluid<D, T, kernel::Wendland, HigherOrderLaplacian, Highe
 
 template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
 using EnhancedFluid = Fluid<D, T, kernel::Wendland, HigherOrderLaplacian, HigherOrderSource, ErrorCompensation,
-                            CorrectedGradient, DynamicStabilization, Solver>;
+                            StabilizedCorrectedGradient, DynamicStabilization, Solver>;
+
+template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
+using PlainGcFluid = Fluid<D, T, kernel::Wendland, HigherOrderLaplacian, HigherOrderSource, ErrorCompensation,
+                           CorrectedGradient, DynamicStabilization, Solver>;
 
 /// Kernel radius each variant is run with by default (re / l0).
 template <class F>
