@@ -37,7 +37,7 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--dim", f.dim, "spatial dimension").range(2, 3);
   cli.add("--l0", f.l0, "particle spacing [m]").greater_than(0.0).at_most(1.0);
   cli.add("--end-time", f.end_time, "simulated time [s]").greater_than(0.0).at_most(1e4);
-  cli.add("--variant", f.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--variant", f.variant, "fluid scheme").one_of({"standard", "standard-cm", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--threads", f.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", f.vtk, "write VTK particles (<out>/particles.pvd)");
   cli.add("--vtk-every", f.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
@@ -52,6 +52,7 @@ template <class Fn>
 void dispatch_fluid(const MpsFlags& f, Fn&& fn) {
   auto by_dim = [&]<int D>() {
     if (f.variant == "standard") fn.template operator()<mps::StandardFluid<D, double>>();
+    else if (f.variant == "standard-cm") fn.template operator()<mps::StandardCmFluid<D, double>>();
     else if (f.variant == "hl-hs-ecs") fn.template operator()<mps::HlHsEcsFluid<D, double>>();
     else if (f.variant == "hl-hs-ecs-ds") fn.template operator()<mps::HlHsEcsDsFluid<D, double>>();
     else fn.template operator()<mps::EnhancedFluid<D, double>>();

@@ -85,3 +85,32 @@ TEST_CASE("DS parameters are validated", "[mps][ds][errors]") {
   CHECK_THROWS_AS((mps::DynamicStabilization<3, double>(mps::StabilizationParams<double>{1.5, 0.01})), InvalidParameter);
   CHECK_THROWS_AS((mps::DynamicStabilization<3, double>(mps::StabilizationParams<double>{0.8, -1.0})), InvalidParameter);
 }
+
+TEST_CASE("collision model: an approaching close pair rebounds with restitution e, momentum conserved",
+          "[mps][collision]") {
+  const double l0 = 0.01;
+  const mps::CollisionModel<2, double> cm(mps::StabilizationParams<double>{0.8, l0});
+  Pair2 s;
+  s.x = {Vec<2, double>(0, 0), Vec<2, double>(0.007, 0.001)};  // closer than d_ij = 0.008
+  s.u = {Vec<2, double>(1.5, 0.3), Vec<2, double>(-1.0, 0.7)};
+  s.rho = {1000.0, 2650.0};
+  s.kind = {0, 0};
+  std::vector<Vec<2, double>> du(2);
+  cm.correction(s.view(), std::span<const Vec<2, double>>(s.u), std::span<const double>(s.rho), 1e-3,
+                std::span<Vec<2, double>>(du));
+  const Vec<2, double> e = (s.x[1] - s.x[0]).normalized();
+  const double vn_before = (s.u[1] - s.u[0]).dot(e);
+  const double vn_after = (s.u[1] + du[1] - s.u[0] - du[0]).dot(e);
+  REQUIRE(vn_before < 0.0);
+  CHECK(vn_after == Approx(-mps::CollisionModel<2, double>::restitution * vn_before).epsilon(1e-12));
+  CHECK((s.rho[0] * du[0] + s.rho[1] * du[1]).norm() < 1e-12 * s.rho[0] * du[0].norm());
+  // The tangential relative velocity is untouched.
+  const Vec<2, double> t(-e[1], e[0]);
+  CHECK((du[1] - du[0]).dot(t) == Approx(0.0).margin(1e-12));
+  // A separating pair, or one beyond d_ij, is left alone.
+  std::swap(s.u[0], s.u[1]);
+  cm.correction(s.view(), std::span<const Vec<2, double>>(s.u), std::span<const double>(s.rho), 1e-3,
+                std::span<Vec<2, double>>(du));
+  CHECK(du[0].norm() == 0.0);
+  CHECK(du[1].norm() == 0.0);
+}

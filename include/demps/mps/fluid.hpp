@@ -273,8 +273,13 @@ public:
         // passing u instead counted the predictor displacement dt u* twice, so DS fired on pairs that
         // would not have come closer than d_ij and kicked them apart by dt u*_ij too much
         // (tests/mps/fluid.test.cpp, "DS inside the fluid step...").
-        for (std::size_t i = 0; i < N; ++i) motion_[i] = u[i] - u_star_[i];
-        stabilization_.correction(v, std::span<const VecT>(motion_), std::span<const T>(rho), dt, std::span<VecT>(du_));
+        // A collision model (uses_velocity) works on the particle velocity itself.
+        if constexpr (requires { requires Stabilization::uses_velocity; }) {
+          stabilization_.correction(v, std::span<const VecT>(u), std::span<const T>(rho), dt, std::span<VecT>(du_));
+        } else {
+          for (std::size_t i = 0; i < N; ++i) motion_[i] = u[i] - u_star_[i];
+          stabilization_.correction(v, std::span<const VecT>(motion_), std::span<const T>(rho), dt, std::span<VecT>(du_));
+        }
         for (std::size_t i = 0; i < N; ++i) u[i] += du_[i];
       }
       for (std::size_t i = 0; i < N; ++i)

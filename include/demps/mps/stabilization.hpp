@@ -96,4 +96,53 @@ private:
   T alpha_, dij_;
 };
 
+/// Collision model (Koshizuka, Nobe & Oka 1998; Lee et al. 2011), an optional policy for the standard
+/// MPS variant: a fluid particle closer than d_ij = alpha_DS l0 to a neighbour it approaches
+/// (u_ij . r^_ij < 0) loses (1 + e) of the approaching normal relative velocity, shared as in DS
+/// (rho_j/(rho_i + rho_j); a fixed neighbour gives the fluid particle the whole change), e = 0.2. Pair
+/// momentum is conserved and the pair kinetic energy never grows (the normal relative velocity goes from
+/// -v to +e v). Standard MPS without it lets two free-surface particles (p = 0, so no pressure pushes them
+/// apart) overlap and pass through a bare wall at the dam-break front (docs/theory/mps.md). Unlike DS it
+/// works on the particle velocity u, not on the end-of-step separation (uses_velocity).
+template <int D, Scalar T>
+  requires SpatialDimension<D>
+class CollisionModel {
+public:
+  static constexpr const char* name = "CM";
+  static constexpr bool active = true;
+  static constexpr bool uses_velocity = true;
+  static constexpr T restitution = T(0.2);  ///< Lee et al. (2011)
+  explicit CollisionModel(const StabilizationParams<T>& p) : dij_(p.alpha_ds * p.l0) {
+    check::in_left_open("alpha_ds", p.alpha_ds, T(0), T(1));
+    check::positive("l0", p.l0);
+  }
+  T d_ij() const noexcept { return dij_; }
+
+  /// du_i for fluid particles (zero elsewhere) from the velocities u at the positions of v.
+  void correction(const PairView<D, T>& v, std::span<const Vec<D, T>> u, std::span<const T> rho, T,
+                  std::span<Vec<D, T>> du) const {
+    const auto N = static_cast<std::ptrdiff_t>(v.size());
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
+      const auto i = std::size_t(ii);
+      du[i].setZero();
+      if (v.kind_of(i) != ParticleKind::Fluid) continue;
+      Vec<D, T> acc = Vec<D, T>::Zero();
+      v.for_each_neighbor(i, dij_, [&](std::size_t j, const Vec<D, T>& d, T r) {
+        const Vec<D, T> e = d / r;
+        const T vn = (u[j] - u[i]).dot(e);  // < 0: approaching
+        if (!(vn < T(0))) return;
+        const T share = v.kind_of(j) == ParticleKind::Fluid ? rho[j] / (rho[i] + rho[j]) : T(1);
+        acc += (T(1) + restitution) * share * vn * e;
+      });
+      du[i] = acc;
+    }
+  }
+
+private:
+  T dij_;
+};
+
 }  // namespace demps::mps

@@ -1,6 +1,7 @@
 #pragma once
 // The named fluid variants the examples, tests and benchmarks compare, side by side.
 //   standard   : Koshizuka & Oka (1996) MPS: KO kernel, standard Laplacian and source, standard gradient
+//   standard-cm: the same with the collision model of Koshizuka et al. (1998) / Lee et al. (2011)
 //   hl-hs-ecs  : Wendland, HL + HS + ECS, standard gradient, no DS
 //   hl-hs-ecs-ds: the same with DS (the most stable composition at the free surface so far)
 //   enhanced   : Wendland + HL + HS + ECS + GC + DS, the paper's liquid solver, with GC in its stabilised form
@@ -20,6 +21,10 @@ using DefaultPpeSolver = ConjugateGradient<T, JacobiPreconditioner>;
 template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
 using StandardFluid = Fluid<D, T, kernel::KoshizukaOka, StandardLaplacian, StandardSource, NoErrorCompensation,
                             StandardGradient, NoStabilization, Solver>;
+
+template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
+using StandardCmFluid = Fluid<D, T, kernel::KoshizukaOka, StandardLaplacian, StandardSource, NoErrorCompensation,
+                              StandardGradient, CollisionModel, Solver>;
 
 template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
 using HlHsEcsFluid = Fluid<D, T, kernel::Wendland, HigherOrderLaplacian, HigherOrderSource, ErrorCompensation,
