@@ -98,6 +98,7 @@ public:
     surface_ = auto_surface_thresholds(kernel_, params.l0);
     if (params.surface.beta > T(0)) surface_.beta = params.surface.beta;
     if (params.surface.gamma > T(0)) surface_.gamma = params.surface.gamma;
+    if (params.surface.asymmetry_below > T(0)) surface_.asymmetry_below = params.surface.asymmetry_below;
     courant_ = params.courant != T(0) ? params.courant : (Stabilization::active ? T(1) - params.alpha_ds : T(0.2));
   }
 

@@ -3,6 +3,11 @@
 // p = 0, when its number density is low, n_i < beta n0 (Koshizuka & Oka 1996), or when its neighbours sit
 // on one side, |sum_j w_ij r_ij / |r_ij|| / n0 > gamma (a neighbour-distribution criterion in the spirit of
 // Khayyer, Gotoh & Shao 2009; it catches splash and surface particles whose n is still close to n0).
+// The asymmetry test applies only to particles with n_i < asymmetry_below n0: a particle whose support is
+// as full as a lattice particle's below the second row is inside the liquid whatever the arrangement of its
+// neighbours. Without this limit, a sheared, disordered interior (the inclined channel of the sheetflow
+// case) has neighbour asymmetries above gamma, interior particles get p = 0, and the liquid collapses
+// (tests/mps/free_surface.test.cpp; docs/theory/mps.md, "Free surface").
 // Dummy particles are never on the surface: they carry no pressure.
 #include "demps/core/errors.hpp"
 #include "demps/kernel/kernel_concept.hpp"
@@ -21,9 +26,13 @@ template <Scalar T>
 struct FreeSurfaceParams {
   T beta = T(0);   ///< number-density threshold in (0, 1), or 0 = auto
   T gamma = T(0);  ///< neighbour-asymmetry threshold > 0, or 0 = auto; large values disable the criterion
+  /// The asymmetry test runs only where n < asymmetry_below n0; 0 = auto (halfway between the second row's
+  /// n/n0 and 1 on the lattice).
+  T asymmetry_below = T(0);
   void validate() const {
     check::in_right_open("surface beta", beta, T(0), T(1));
     check::non_negative("surface gamma", gamma);
+    check::in_closed("surface asymmetry_below", asymmetry_below, T(0), T(2));
   }
 };
 
@@ -54,6 +63,7 @@ FreeSurfaceParams<typename K::scalar> auto_surface_thresholds(const K& k, typena
   FreeSurfaceParams<T> p;
   p.beta = T(0.5 * (n[0] + n[1]) / n0);
   p.gamma = T(0.5 * (std::abs(a[0]) + std::abs(a[1])) / n0);
+  p.asymmetry_below = T(0.5 * (n[1] / n0 + 1.0));
   return p;
 }
 
@@ -72,7 +82,7 @@ void detect_free_surface(const K& k, const PairView<D, T>& v, std::span<const T>
       continue;
     }
     bool s = n[i] < p.beta * n0;
-    if (!s) {
+    if (!s && n[i] < p.asymmetry_below * n0) {
       Vec<D, T> a = Vec<D, T>::Zero();
       v.for_each_neighbor(i, k.radius(), [&](std::size_t, const Vec<D, T>& d, T r) { a += k.w(r) / r * d; });
       s = a.norm() > p.gamma * n0;
