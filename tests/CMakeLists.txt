@@ -16,7 +16,8 @@ function(demps_add_catch_test source)
   demps_add_program(${name} ${source})
   target_link_libraries(${name} PRIVATE demps_catch_main Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE DEMPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-                                             DEMPS_PYTHON="${DEMPS_PYTHON}")
+                                             DEMPS_PYTHON="${DEMPS_PYTHON}"
+                                             DEMPS_EXAMPLES_DIR="${PROJECT_BINARY_DIR}/examples")
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()

@@ -1,0 +1,79 @@
+// Long run (label: validation, ~10-20 min): the default sheetflow example, judged as the paper describes
+// its results: a statistically steady state, an immobile bed with a concentration of 0.55-0.64, a sheet layer
+// above it where the mean velocity rises with an inflection, the collision rate peaks and the contact force
+// declines upwards. Runs the example program (built with the examples) and reads its outputs.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(ls, c, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::strtod(c.c_str(), nullptr));
+  }
+  return cols;
+}
+/// The value of "key": number in a flat summary.json.
+double json_number(const std::filesystem::path& p, const std::string& key) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string s = ss.str(), k = "\"" + key + "\":";
+  const auto at = s.find(k);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(s.c_str() + at + k.size(), nullptr);
+}
+}  // namespace
+
+TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[validation][sheetflow]") {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "demps_validation_sheetflow";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(DEMPS_EXAMPLES_DIR) + "/sheetflow --quiet --out " + out.string() + " > " +
+                          (out.string() + ".log") + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const auto summary = out / "summary.json";
+  const double steady = json_number(summary, "steady"), bed_c = json_number(summary, "bed_concentration");
+  const double change = json_number(summary, "steady_relative_change");
+  auto p = read_csv(out / "profiles.csv");
+  const auto& z = p["z"];
+  const auto& u = p["u_mean"];
+  const auto& cr = p["collision_rate"];
+  const auto& fc = p["f_contact_x"];
+  const auto& n = p["samples"];
+  // bins with free grains: the lowest is the immobile bed, the highest the top of the moving layer
+  std::vector<std::size_t> b;
+  for (std::size_t k = 0; k < z.size(); ++k)
+    if (n[k] > 0 && std::isfinite(u[k])) b.push_back(k);
+  REQUIRE(b.size() >= 6);
+  double umax = 0;
+  for (auto k : b) umax = std::max(umax, u[k]);
+  std::size_t peak = b.front();
+  for (auto k : b) peak = cr[k] > cr[peak] ? k : peak;
+  INFO("steady " << steady << " (relative change " << change << "), bed concentration " << bed_c << ", u_max "
+                 << umax << " m/s, collision peak at z = " << z[peak]);
+  CHECK(steady == 1.0);
+  CHECK(bed_c >= 0.55);
+  CHECK(bed_c <= 0.64);
+  CHECK(u[b.front()] < 0.1 * umax);  // an immobile bed below ...
+  CHECK(umax > 0.05);                // ... and a moving layer above
+  CHECK(peak != b.front());          // the collision rate peaks above the bed ...
+  CHECK(peak != b.back());           // ... and below the top of the moving layer
+  // the contact force (x, per grain) declines in magnitude from the peak of collisions upwards
+  CHECK(std::abs(fc[b.back()]) < std::abs(fc[peak]) + 1e-12);
+}
