@@ -118,7 +118,7 @@ struct VolumeFraction {
           continue;
         }
         T solid_mass = 0;
-        VecT solid_momentum = VecT::Zero();
+        VecT solid_velocity = VecT::Zero();
         for (std::size_t k = kb; k < ke; ++k) {
           const auto s = std::size_t(list_.grain[k]);
           const T frac = list_.volume[k] / vf;
@@ -128,11 +128,11 @@ struct VolumeFraction {
             us += dem::cross(gs.template get<dem::field::AngularVelocity>()[s],
                              VecT(grains.box().minimum_image(VecT(xf[i] - xg[s]))));
           solid_mass += rho_s * frac;
-          solid_momentum += frac * us;
+          solid_velocity += frac * us;
         }
         rho[i] = rho_l * (T(1) - phi) + solid_mass;        // eq. (3)
         mu[i] = mu_l * (T(1) - phi) + mu_s * phi;          // eq. (4)
-        uf[i] = (T(1) - phi) * uf[i] + solid_momentum;     // eq. (5)
+        uf[i] = (T(1) - phi) * uf[i] + solid_velocity;     // eq. (5)
         accel_[std::size_t(id[i])] = (rho_l / rho[i] - T(1)) * fp.gravity;
         row_rho_[i] = rho[i];
         row_u_[i] = uf[i];
