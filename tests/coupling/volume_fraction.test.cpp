@@ -8,6 +8,9 @@ using namespace demps;
 
 TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (3)-(5)", "[coupling][volume_fraction]") {
   test::CoupledTank<2> c(0.004, 0.06, 0.06);
+  coupling::VolumeFractionParams<double> vp;
+  vp.exchange = coupling::MomentumExchange::projection;  // the literal eq. (5): the velocity is overwritten
+  c.solver.scheme() = decltype(c)::Solver::scheme_type(vp);
   const double s = 2.0, d = 0.004;
   c.solver.grains().add(Vec<2, double>(0.03, 0.03), d / 2, s * 1000, Vec<2, double>(0.1, -0.2));
   auto& fl = c.solver.fluid();
@@ -54,7 +57,7 @@ TEST_CASE("a neutrally buoyant grain stays at rest", "[coupling][volume_fraction
 }
 
 TEST_CASE("a grain heavier than water sinks in the same tank", "[coupling][volume_fraction]") {
-  test::CoupledTank<2> c(0.004, 0.08, 0.08);
+  test::CoupledTank<2> c(0.004, 0.08, 0.08, 1e5);  // 2D: stiffness per metre of disc thickness
   const Vec<2, double> x0(0.04, 0.06);
   c.solver.grains().add(x0, 0.002, 1540.0);
   c.solver.run_until(0.3, [](const auto&) {});
@@ -87,4 +90,31 @@ TEST_CASE("a grain resting on the floor feels only the buoyancy", "[coupling][vo
   INFO("overlap " << overlap << " m, last fluid force " << last << " N");
   CHECK(overlap == Approx((submerged_weight + buoyancy - last) / 1e3).epsilon(0.05));
   CHECK(gs.get<dem::field::Velocity>()[0].norm() < 1e-3);
+}
+
+TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocity", "[coupling][volume_fraction]") {
+  test::CoupledTank<2> c(0.004, 0.06, 0.06, 1e5);
+  auto& fl = c.solver.fluid();
+  auto& gr = c.solver.grains();
+  gr.add(Vec<2, double>(0.03, 0.03), 0.002, 1540.0, Vec<2, double>(0.0, -0.1));
+  fl.initialize();
+  gr.setup();
+  auto momentum = [&] {
+    const auto& u = fl.particles().get<field::Velocity>();
+    const auto& rho = fl.particles().get<mps::field::Density>();
+    Vec<2, double> m = Vec<2, double>::Zero();
+    for (std::size_t i = 0; i < u.size(); ++i) m += rho[i] * 0.004 * 0.004 * u[i];
+    return m;
+  };
+  c.solver.scheme().before_fluid(fl, gr);  // sets the mixture density first
+  const Vec<2, double> before = momentum();
+  c.solver.scheme().before_fluid(fl, gr);  // the same state again: one exchange measured
+  const Vec<2, double> after = momentum();
+  const double dt = fl.params().dt_max;
+  c.solver.scheme().after_fluid(fl, gr, dt);  // no fluid step in between: the force is the exchange alone
+  const Vec<2, double> grain_impulse = gr.storage().get<dem::field::ExternalForce>()[0] * dt -
+                                       (1000.0 * 9.81 * 3.14159265358979 * 0.002 * 0.002) * Vec<2, double>(0, 1) * dt;  // less the buoyancy
+  INFO("fluid momentum change (" << (after - before).transpose() << "), grain impulse (" << grain_impulse.transpose() << ")");
+  CHECK((after - before + grain_impulse).norm() < 1e-9 * grain_impulse.norm() + 1e-15);
+  CHECK(grain_impulse[1] > 0);  // the grain moves down through still water: the drag points up
 }

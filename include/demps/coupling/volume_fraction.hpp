@@ -5,17 +5,18 @@
 //    phi_i   = sum_s V_is / l0^D
 //    rho_i   = rho_l (1 - phi_i) + sum_s rho_s V_is / l0^D                         eq. (3)
 //    mu_i    = mu_l  (1 - phi_i) + mu_s phi_i                                      eq. (4)
-//    u_i    <- u_i (1 - phi_i) + sum_s (u_s + omega_s x (x_i - x_s)) V_is / l0^D   eq. (5)
+//    u_i    <- u_i (1 - phi_i) + sum_s (u_s + omega_s x (x_i - x_s)) V_is / l0^D   eq. (5), exchange = projection
 //  and the mixture carries the liquid's weight only: the extra acceleration (rho_l / rho_i - 1) g makes
 //  rho_i Du/Dt = -grad p + mu_i lap u + rho_l g, so that the pressure is the liquid's and the grains' weight
-//  goes through the DEM (eq. 6 with the mixture density would make a resting bed weightless);
+//  goes through the DEM (eq. 6 with the mixture density would make a resting bed weightless).
 //
-//  after the fluid step (eqs. 6-7; F_int of eq. 9 is the velocity projection above, and it cancels from
-//  rho Du/Dt - F_int), the force per volume that the mixture received besides gravity,
-//    f_i = rho_i (u_i^{k+1} - u_i^{proj}) / dt - rho_l g   (= -grad p + mu lap u, + the DS correction),
-//  is integrated over each grain's overlapped volume:
-//    F_s = sum_i V_is f_i,   T_s = sum_i V_is (x_i - x_s) x f_i,
-//  which the grains add to their weight and contact forces over the DEM sub-steps.
+//  Momentum exchange (MomentumExchange): `drag` (default) relaxes the relative velocity of each grain and
+//  the mixture around it with the grain's drag response time and gives the mixture the reaction; the grain
+//  also feels the pressure and viscous force the fluid step put on the mixture in its volume,
+//    F_s = sum_i V_is [ rho_i (u_i^{k+1} - u_i^{start}) / dt - rho_l g ] + J_s / dt.
+//  `projection` is eq. (5) with eqs. (6) and (9) read literally: the grain takes back the momentum the
+//  overwrite gave the mixture, F_s = sum_i V_is [ rho_i (u_i^{k+1} - u'_is) / dt - rho_l g ]: an infinitely
+//  stiff drag. docs/theory/coupling.md derives both and reports what each gives.
 #include "demps/core/errors.hpp"
 #include "demps/core/timer.hpp"
 #include "demps/coupling/projection.hpp"
@@ -25,14 +26,30 @@
 #include "demps/mps/particle_kind.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <vector>
 
 namespace demps::coupling {
 
+/// How momentum passes between the mixture and a grain (docs/theory/coupling.md, "Momentum exchange").
+enum class MomentumExchange {
+  /// The paper read literally: eq. (5) overwrites the mixture velocity with the grain's in the overlapped
+  /// fraction every step, and the grain takes that momentum back (eqs. 6, 9). An infinitely stiff drag: at
+  /// l0 = d a settling grain drags its fluid particles along (0.025 m/s against 0.23).
+  projection,
+  /// The relative velocity of grain and surrounding mixture relaxes over the drag response time of the
+  /// grain (Schiller & Naumann 1933 drag, 3 pi mu d (1 + 0.15 Re^0.687)), exactly (exponentially) within a
+  /// step, with the reaction on the mixture: momentum conserved, stable for any dt.
+  drag,
+};
+
 /// Runtime parameters of the volume-fraction coupling.
 template <class T>
 struct VolumeFractionParams {
+  MomentumExchange exchange = MomentumExchange::drag;
   /// mu_s of eq. (4) [Pa s]; negative = the liquid's viscosity (the paper gives no value; docs/theory/coupling.md).
   T solid_viscosity = T(-1);
   /// Scale each grain's overlaps so that it projects exactly its own volume (projection.hpp).
@@ -106,6 +123,7 @@ struct VolumeFraction {
       row_rho_.resize(nf);
       row_u_.resize(nf);
       row_x_.resize(nf);
+      entry_u_.resize(list_.entries());
       stats_ = ProjectionStats<T>{list_.entries(), 0, list_.clipped, T(0)};
       for (std::size_t i = 0; i < nf; ++i) {
         row_id_[i] = id[i];
@@ -127,19 +145,22 @@ struct VolumeFraction {
           if constexpr (Grains::rotates)  // rigid-body velocity at the fluid particle, eq. (5)
             us += dem::cross(gs.template get<dem::field::AngularVelocity>()[s],
                              VecT(grains.box().minimum_image(VecT(xf[i] - xg[s]))));
+          entry_u_[k] = us;
           solid_mass += rho_s * frac;
           solid_velocity += frac * us;
         }
         rho[i] = rho_l * (T(1) - phi) + solid_mass;        // eq. (3)
         mu[i] = mu_l * (T(1) - phi) + mu_s * phi;          // eq. (4)
-        uf[i] = (T(1) - phi) * uf[i] + solid_velocity;     // eq. (5)
+        if (p_.exchange == MomentumExchange::projection)
+          uf[i] = (T(1) - phi) * uf[i] + solid_velocity;   // eq. (5)
         accel_[std::size_t(id[i])] = (rho_l / rho[i] - T(1)) * fp.gravity;
         row_rho_[i] = rho[i];
-        row_u_[i] = uf[i];
         row_x_[i] = xf[i];
         ++stats_.mixed;
         stats_.max_fraction = std::max(stats_.max_fraction, phi);
       }
+      if (p_.exchange == MomentumExchange::drag) exchange_drag(fluid, grains);
+      for (std::size_t i = 0; i < nf; ++i) row_u_[i] = uf[i];
       return &accel_;
     }
 
@@ -171,25 +192,78 @@ struct VolumeFraction {
         const auto kb = std::size_t(list_.offsets[i]), ke = std::size_t(list_.offsets[i + 1]);
         if (kb == ke) continue;
         const auto j = std::size_t(index_of_id_[std::size_t(row_id_[i])]);
-        const VecT f = row_rho_[i] * (uf[j] - row_u_[i]) / dt - rho_l * g;  // -grad p + mu lap u (+ DS)
+        // drag: the pressure and viscous force the step put on the mixture (-grad p + mu lap u, + DS);
+        // projection: the momentum exchange with the grain's velocity (eqs. 6, 9). Both less the liquid
+        // weight the mixture carried: the buoyancy.
+        const VecT f = row_rho_[i] * (uf[j] - row_u_[i]) / dt - rho_l * g;
         for (std::size_t k = kb; k < ke; ++k) {
           const auto s = std::size_t(list_.grain[k]);
-          const VecT fs_k = list_.volume[k] * f;
+          const VecT fs_k = p_.exchange == MomentumExchange::projection
+                                ? VecT(list_.volume[k] * VecT(row_rho_[i] * (uf[j] - entry_u_[k]) / dt - rho_l * g))
+                                : VecT(list_.volume[k] * f);
           F[s] += fs_k;  // eq. (6)
           if constexpr (Grains::rotates)  // eq. (7)
             gs.template get<dem::field::ExternalTorque>()[s] +=
                 dem::torque_of(VecT(grains.box().minimum_image(VecT(row_x_[i] - xg[s]))), fs_k);
         }
       }
+      if (p_.exchange == MomentumExchange::drag)
+        for (std::size_t s = 0; s < F.size(); ++s) F[s] += drag_impulse_[s] / dt;
     }
 
   private:
+    /// The drag exchange (MomentumExchange::drag): for every grain, the mixture velocity around it (overlap
+    /// weighted), the relative velocity w, the Schiller-Naumann drag coefficient b = 3 pi mu d (1 + 0.15
+    /// Re^0.687) and the reduced mass m* of the grain and the liquid in its overlap; the relative velocity
+    /// decays as exp(-b dt / m*) over the coming step (the step is not known yet: the last one is used, and
+    /// the impulse is spread over the step actually taken). The grain gets the impulse J = m* w (1 - e^-x),
+    /// the mixture in its overlap -J, shared by overlap volume.
+    void exchange_drag(Fluid& fluid, Grains& grains) {
+      auto& fs = fluid.particles();
+      auto& uf = fs.template get<demps::field::Velocity>();
+      const auto& rho = fs.template get<mps::field::Density>();
+      const auto& gs = grains.storage();
+      const auto& vg = gs.template get<dem::field::Velocity>();
+      const auto& rg = gs.template get<dem::field::Radius>();
+      const auto& mg = gs.template get<dem::field::Mass>();
+      const auto& fixed = gs.template get<dem::field::Fixed>();
+      const std::size_t ng = vg.size(), nf = uf.size();
+      const auto& fp = fluid.params();
+      const T vf = ball_volume<D, T>(fluid_particle_radius<D, T>(fp.l0));
+      const T dt = fluid.last_dt() > T(0) ? fluid.last_dt() : fp.dt_max;
+      sum_v_.assign(ng, T(0));
+      sum_u_.assign(ng, VecT::Zero());
+      drag_impulse_.assign(ng, VecT::Zero());
+      for (std::size_t i = 0; i < nf; ++i)
+        for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
+          const auto s = std::size_t(list_.grain[k]);
+          sum_v_[s] += list_.volume[k];
+          sum_u_[s] += list_.volume[k] * uf[i];
+        }
+      for (std::size_t s = 0; s < ng; ++s) {
+        if (!(sum_v_[s] > T(0))) continue;
+        const VecT w = sum_u_[s] / sum_v_[s] - vg[s];  // mixture velocity around the grain, relative
+        const T d = T(2) * rg[s], speed = w.norm();
+        const T re = fp.density * speed * d / std::max(fp.viscosity, std::numeric_limits<T>::min());
+        const T b = T(3) * std::numbers::pi_v<T> * fp.viscosity * d * (T(1) + T(0.15) * std::pow(re, T(0.687)));
+        const T m_liquid = fp.density * sum_v_[s];
+        const T m_red = fixed[s] ? m_liquid : mg[s] * m_liquid / (mg[s] + m_liquid);
+        drag_impulse_[s] = m_red * (T(1) - std::exp(-b * dt / m_red)) * w;
+      }
+      for (std::size_t i = 0; i < nf; ++i)
+        for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
+          const auto s = std::size_t(list_.grain[k]);
+          uf[i] -= (list_.volume[k] / sum_v_[s]) / (vf * rho[i]) * drag_impulse_[s];
+        }
+    }
+
     Parameters p_{};
     GrainBins<D, T> bins_;
     OverlapList<D, T> list_;
     ProjectionStats<T> stats_{};
     std::vector<std::uint8_t> take_;
-    std::vector<VecT> accel_, row_u_, row_x_;
+    std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
+    std::vector<T> sum_v_;
     std::vector<T> row_rho_;
     std::vector<std::int64_t> row_id_, index_of_id_;
     double seconds_ = 0;
