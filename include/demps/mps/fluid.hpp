@@ -361,7 +361,8 @@ private:
         umax = std::max(umax, u[i].norm());
         numax = std::max(numax, mu[i] / rho[i]);
       }
-    const auto c = choose_time_step(TimeStepLimits<T>{courant_, T(0.125), params_.dt_max}, params_.l0, umax, numax);
+    const auto c = choose_time_step(TimeStepLimits<T>{courant_, T(0.125), params_.dt_max}, params_.l0, umax, numax,
+                                    T(params_.gravity.norm()));
     last_limit_ = c.limit;
     last_dt_ = (forced_dt_ > T(0) && forced_dt_ < c.dt) ? forced_dt_ : c.dt;
     return last_dt_;
