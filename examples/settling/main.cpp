@@ -19,7 +19,7 @@ using namespace demps;
 
 namespace {
 struct Options {
-  std::string out = "out/settling", variant = "hl-hs-ecs-ds", rotation = "free";
+  std::string out = "out/settling", variant = "enhanced", rotation = "free";
   double s = 1.54, d = 0.0035, l0 = 0.0035, end_time = 0.6, width_d = 10, depth_d = 40, release_d = 6;
   double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
   int threads = 0;

@@ -23,7 +23,7 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "hl-hs-ecs-ds";
+  std::string out = "out/sheetflow", variant = "enhanced";
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
   double end_time = 4, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
