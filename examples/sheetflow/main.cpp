@@ -60,12 +60,12 @@ void run(const Options& o) {
   lp.friction.height_sheet = bed.top;
   const double surface = bed.top + c.water;
 
-  scene::TankSpec<3, double> tank;
-  tank.hi = V(c.length, c.width, surface);
+  scene::TankSpec<3, double> tank;  // side walls one water depth above the surface: waves stay inside
+  tank.hi = V(c.length, c.width, surface + c.water);
   tank.l0 = o.l0;
   tank.re = o.l0 * mps::default_re_over_l0<Fluid>;
   tank.periodic = {true, false, false};
-  tank.headroom = 0.5 * surface;
+  tank.headroom = 0.25 * surface;
   const V gravity(g * std::sin(theta), 0, -g * std::cos(theta));
   typename Fluid::Params fp;
   fp.l0 = o.l0;
@@ -80,7 +80,8 @@ void run(const Options& o) {
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
   scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
-  scene::build_fluid_block(V::Zero().eval(), tank.hi, o.l0, [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
+  scene::build_fluid_block(V::Zero().eval(), V(c.length, c.width, surface), o.l0,
+                           [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
   for (std::size_t i = 0; i < bed.x.size(); ++i) grains.add(bed.x[i], o.d / 2, o.s * rho_l, V::Zero(), bed.fixed[i] != 0);
   grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitZ()));
   grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitY()));
