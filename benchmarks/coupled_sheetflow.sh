@@ -17,7 +17,8 @@ run() {  # name threads args...
   shift 2
   "$build/examples/sheetflow" --out "$out/$name-t$threads" --threads "$threads" --quiet "$@" >"$out/$name-t$threads.log" 2>&1
 }
-for t in 1 2; do
+threads=${DEMPS_BENCH_THREADS:-1 2}
+for t in $threads; do
   run default $t --end-time 0.3 --sample-start 10
   run paper $t --paper-scale --end-time 0.01 --settle-time 0.05 --sample-start 10
 done
@@ -28,7 +29,10 @@ keys = ["neighbor", "prediction", "ppe_assembly", "ppe", "correction", "projecti
 rows = []
 for name in ("default", "paper"):
     for t in (1, 2):
-        d = json.load(open(os.path.join(out, f"{name}-t{t}", "summary.json")))
+        path = os.path.join(out, f"{name}-t{t}", "summary.json")
+        if not os.path.exists(path):
+            continue
+        d = json.load(open(path))
         tb, m = d["time_breakdown"], d["metrics"]
         rows.append([name, t, d["particles"], d["steps"], d["wall_seconds"], m["particle_steps_per_s"],
                      m["projected_paper_scale_30s_hours"]] + [tb.get(k, 0.0) for k in keys])
