@@ -20,7 +20,7 @@ run() {  # name threads args...
 threads=${DEMPS_BENCH_THREADS:-1 2}
 for t in $threads; do
   run default $t --end-time 0.3 --sample-start 10
-  run paper $t --paper-scale --end-time 0.01 --settle-time 0.05 --sample-start 10
+  run paper $t --paper-scale --lattice-bed --end-time 0.01 --settle-time 0.05 --sample-start 10
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys

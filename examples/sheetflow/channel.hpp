@@ -48,9 +48,11 @@ inline std::vector<V> rough_layer(const ChannelSize& c, std::mt19937_64& rng) {
 
 /// Pours the free grains above the rough layer and lets them settle under the submerged weight with gravity
 /// normal to the floor (the channel is tilted only afterwards), DEM only.
+/// lattice: start from a jittered simple cubic packing (spacing 1.02 d) instead of a dilute random pour:
+/// it settles in a few thousand steps (for throughput runs at large scale), at the price of some order.
 template <class LawParams>
 Bed pour_bed(const ChannelSize& c, double rho_s, double rho_l, const LawParams& law, std::uint64_t seed,
-             double settle_time) {
+             double settle_time, bool lattice = false) {
   using G = demps::dem::Grains<3, double, demps::dem::LinearSpringDashpot<demps::dem::ConstantFriction>,
                                demps::dem::LockedRotation>;
   std::mt19937_64 rng(seed);
@@ -72,8 +74,10 @@ Bed pour_bed(const ChannelSize& c, double rho_s, double rho_l, const LawParams& 
   g.add_plane(demps::dem::Plane<3, double>(V(0, c.width, 0), -V::UnitY()));
   Bed bed;
   for (const V& x : rough_layer(c, rng)) g.add(x, r, rho_s, V::Zero(), true);
-  const auto pts = demps::dem::random_insertion<3, double>(g.box(), V(0, r * 1.01, c.d + r), V(c.length, c.width - r * 1.01, top - r),
-                                                           r, n, seed + 1);
+  const auto pts =
+      lattice ? demps::dem::jittered_lattice<3, double>(V(0, 0, c.d), V(c.length, c.width, top), r, 1.02 * c.d, n, seed + 1)
+              : demps::dem::random_insertion<3, double>(g.box(), V(0, r * 1.01, c.d + r),
+                                                        V(c.length, c.width - r * 1.01, top - r), r, n, seed + 1);
   for (const V& x : pts) g.add(x, r, rho_s);
   demps::Stopwatch sw;
   g.setup();

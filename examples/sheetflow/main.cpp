@@ -31,7 +31,7 @@ struct Options {
   double band_d = 3, vtk_every = 0.05;
   int threads = 0;
   std::uint64_t seed = 2024;
-  bool paper_scale = false, vtk = false, quiet = false;
+  bool paper_scale = false, vtk = false, quiet = false, lattice_bed = false;
 };
 
 using Law = dem::LinearSpringDashpot<dem::HeightInterpolatedFriction>;
@@ -54,7 +54,7 @@ void run(const Options& o) {
   lp.friction.mu_deposit = o.mu_deposit;
   lp.friction.mu_sheet = o.mu_sheet;
   std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
-  const sheetflow::Bed bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time);
+  const sheetflow::Bed bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time, o.lattice_bed);
   // the paper's friction band: tan 21 deg at and below the deposit, tan 14 deg from the bed surface up
   lp.friction.height_deposit = bed.top - o.band_d * o.d;
   lp.friction.height_sheet = bed.top;
@@ -76,6 +76,7 @@ void run(const Options& o) {
   fp.dt_max = 0.2 * o.l0 / 0.5;
   typename Grains::Parameters gp;
   gp.gravity = gravity;
+  gp.initial_overlap = dem::InitialOverlap::relax;  // a bed poured for a short time may still be compressed
   Solver solver(tank.domain(), fp, gp, lp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
@@ -241,6 +242,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--paper-scale", o.paper_scale, "the paper's size: 20 cm wide, ~98k grains, ~123k fluid particles");
   cli.add("--seed", o.seed, "random seed of the pour");
+  cli.add("--lattice-bed", o.lattice_bed, "start the bed from a jittered lattice (settles fast; for large throughput runs)");
   cli.add("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");
   cli.add("--vtk-every", o.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
