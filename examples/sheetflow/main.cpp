@@ -2,7 +2,7 @@
 // a fixed rough floor, a bed of grains (d = 3.5 mm, s = 1.54, rotation locked, friction interpolated from
 // tan 21 deg in the deposit to tan 14 deg in the sheet layer) and water to a free surface, solved with
 // the DEM-MPS coupling (eqs. 1-23).
-//   sheetflow --out out/sheetflow [--slope 5] [--end-time 4] [--paper-scale] [--vtk]
+//   sheetflow --out out/sheetflow [--slope 5] [--end-time 8] [--paper-scale] [--vtk]
 // Outputs: timeseries.csv (Fig. 2: cross-section mean grain velocity, mean fluid velocity), profiles.csv
 // (grain profiles, Figs. 5-10), fluid_center.csv and fluid_wall.csv (Figs. 11-13), summary.json with
 // bed_concentration, the steady-state verdict and the projected wall time of the paper-scale run.
@@ -26,7 +26,7 @@ struct Options {
   std::string out = "out/sheetflow", variant = "enhanced";
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
-  double end_time = 4, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
+  double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
   double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328;
   double band_d = 3, vtk_every = 0.05;
   int threads = 0;
