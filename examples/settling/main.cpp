@@ -96,23 +96,8 @@ void run(const Options& o) {
   const double wall_s = wall.seconds();
 
   // the settled speed: mean over 40-80 % of the fall from the release height to one diameter above the floor
-  const double z0 = release[2], z1 = o.d, zs_a = z0 - 0.4 * (z0 - z1), zs_b = z0 - 0.8 * (z0 - z1);
-  std::vector<double> window;
-  for (std::size_t k = 0; k < ts.size(); ++k)
-    if (zs[k] <= zs_a && zs[k] >= zs_b) window.push_back(-ws[k]);
-  double terminal = 0, drift = 0;
-  if (window.size() >= 4) {
-    const std::size_t h = window.size() / 2;
-    double a = 0, b = 0;
-    for (std::size_t k = 0; k < h; ++k) a += window[k];
-    for (std::size_t k = h; k < window.size(); ++k) b += window[k];
-    a /= double(h);
-    b /= double(window.size() - h);
-    terminal = 0.5 * (a + b);
-    drift = (b - a) / std::max(std::abs(terminal), 1e-12);
-  } else {
-    for (double w : ws) terminal = std::max(terminal, std::abs(w));
-  }
+  const auto settled = coupling::settled_speed<double>(zs, ws, release[2], o.d);
+  const double terminal = settled.speed, drift = settled.drift;
   {
     ScopedTimer t(output_seconds);
     io::CsvTable::from_columns({"t", "z", "w"}, ts, zs, ws).write(std::filesystem::path(o.out) / "trajectory.csv");
@@ -122,7 +107,7 @@ void run(const Options& o) {
       .metric("reference_velocity", std::abs(w_ref))
       .metric("terminal_velocity_rel_error", w_ref != 0 ? terminal / std::abs(w_ref) - 1 : terminal)
       .metric("terminal_drift_rel", drift)
-      .metric("window_samples", double(window.size()))
+      .metric("window_samples", double(settled.samples))
       .metric("max_displacement_d", max_disp / o.d);
   sum.parameter("s", o.s).parameter("d", o.d).parameter("l0_over_d", o.l0 / o.d).parameter("nu", o.nu)
       .parameter("width", width).parameter("depth", depth).parameter("rotation", o.rotation)

@@ -24,21 +24,13 @@ Fall settle(double s, double end_time) {
   c.solver.run_until(end_time, [&](const auto& sv) {
     const auto& gs = sv.grains().storage();
     z.push_back(gs.template get<dem::field::Position>()[0][2]);
-    w.push_back(-gs.template get<dem::field::Velocity>()[0][2]);
+    w.push_back(gs.template get<dem::field::Velocity>()[0][2]);
     f.max_disp = std::max(f.max_disp, (gs.template get<dem::field::Position>()[0] - x0).norm() / d);
   });
-  // mean over 40-80 % of the fall from the release to one diameter above the floor, as examples/settling
-  const double za = x0[2] - 0.4 * (x0[2] - d), zb = x0[2] - 0.8 * (x0[2] - d);
-  std::vector<double> win;
-  for (std::size_t k = 0; k < z.size(); ++k)
-    if (z[k] <= za && z[k] >= zb) win.push_back(w[k]);
-  if (win.size() >= 4) {
-    double a = 0, b = 0;
-    const std::size_t h = win.size() / 2;
-    for (std::size_t k = 0; k < h; ++k) a += win[k] / double(h);
-    for (std::size_t k = h; k < win.size(); ++k) b += win[k] / double(win.size() - h);
-    f.terminal = 0.5 * (a + b);
-    f.drift = (b - a) / std::max(f.terminal, 1e-12);
+  const auto settled = coupling::settled_speed<double>(z, w, x0[2], d);  // as examples/settling
+  if (settled.samples >= 4) {
+    f.terminal = settled.speed;
+    f.drift = settled.drift;
   }
   return f;
 }

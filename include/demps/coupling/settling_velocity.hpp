@@ -6,7 +6,9 @@
 #include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace demps::coupling {
 
@@ -27,5 +29,40 @@ struct FergusonChurch {
     return R < T(0) ? -w : w;
   }
 };
+
+/// A settling grain's terminal velocity measured from its trajectory: the mean downward speed over the part
+/// of the fall from 40 % to 80 % of the way from z_release to z_floor, and its drift, the change between the
+/// two halves of that window relative to the mean (small when the grain has settled). `samples` < 4: no
+/// window (the grain did not fall far enough); then `speed` is the largest |w| seen.
+template <Scalar T>
+struct SettledSpeed {
+  T speed = T(0), drift = T(0);
+  std::size_t samples = 0;
+};
+
+template <Scalar T>
+SettledSpeed<T> settled_speed(std::span<const T> z, std::span<const T> w, T z_release, T z_floor) {
+  if (z.size() != w.size())
+    throw InvalidParameter("settled_speed w size", fmt::format("{}", w.size()), fmt::format("{} (z samples)", z.size()));
+  const T za = z_release - T(0.4) * (z_release - z_floor), zb = z_release - T(0.8) * (z_release - z_floor);
+  T a = 0, b = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < z.size(); ++k) n += (z[k] <= za && z[k] >= zb) ? 1 : 0;
+  SettledSpeed<T> r;
+  r.samples = n;
+  if (n < 4) {
+    for (T v : w) r.speed = std::max(r.speed, std::abs(v));
+    return r;
+  }
+  const std::size_t h = n / 2;
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < z.size(); ++k)
+    if (z[k] <= za && z[k] >= zb) (m++ < h ? a : b) += -w[k];
+  a /= T(h);
+  b /= T(n - h);
+  r.speed = T(0.5) * (a + b);
+  r.drift = (b - a) / std::max(std::abs(r.speed), T(1e-12));
+  return r;
+}
 
 }  // namespace demps::coupling
