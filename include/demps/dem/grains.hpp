@@ -6,11 +6,13 @@
 //
 //   using Grains = demps::dem::Grains<3, double,
 //       demps::dem::LinearSpringDashpot<demps::dem::HeightInterpolatedFriction>, demps::dem::LockedRotation>;
+#include "demps/core/archive.hpp"
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
 #include "demps/core/fields.hpp"
 #include "demps/core/parallel.hpp"
 #include "demps/core/particle_storage.hpp"
+#include "demps/core/state_archive.hpp"
 #include "demps/core/timer.hpp"
 #include "demps/core/types.hpp"
 #include "demps/dem/contact.hpp"
@@ -160,6 +162,116 @@ public:
     return e;
   }
 
+  // ------------------------------------------------------------ checkpoints
+  /// The solver type as a checkpoint records it: dimension, scalar, contact law, fields (which carry the
+  /// rotation and external-force policies).
+  std::string checkpoint_signature() const {
+    return fmt::format("demps::dem::Grains<{}, {}> law={} fields={}", D, scalar_name<T>(), law_name(), field_names(s_));
+  }
+
+  /// The complete state the coming steps depend on: grains in their current order (with the last contact
+  /// forces, the a^n of velocity Verlet), planes, the contact history aligned with the Verlet list and the
+  /// positions that list was built from (rebuilt from them on load, bit for bit), time step, counters.
+  void save_state(ArchiveWriter& out) const {
+    out.tag("dem::Grains");
+    out.text(checkpoint_signature());
+    save_box(out, box_);
+    out.put(std::uint64_t(planes_.size()));
+    for (const auto& pl : planes_) {
+      out.put(pl.point);
+      out.put(pl.normal);
+    }
+    save_storage(out, s_);
+    out.put(std::uint8_t(ready_));
+    for (T v : {dt_, tc_, skin_, search_cutoff_}) out.put(v);
+    out.put(time_);
+    for (std::int64_t v : {std::int64_t(steps_), std::int64_t(rebuilds_), collisions_, next_id_,
+                           std::int64_t(contacts_), std::int64_t(wall_contacts_), std::int64_t(initial_overlaps_),
+                           std::int64_t(relax_sweeps_)})
+      out.put(v);
+    out.put_vector(ids_at_build_);
+    out.put_vector(x_at_build_);
+    for (const auto* states : {&hist_.pairs, &hist_.walls}) {
+      out.put(std::uint64_t(states->size()));
+      for (const auto& st : *states) {
+        out.put(st.spring);
+        out.put(st.overlap);
+      }
+    }
+  }
+
+  /// Replaces the state with a saved one; the solver must have the same type and box (ArchiveError
+  /// otherwise), its parameters are this run's. Nothing changes unless the whole block reads correctly.
+  void load_state(ArchiveReader& in) {
+    in.expect("dem::Grains");
+    check_signature(in, checkpoint_signature());
+    check_box(in, box_);
+    const auto np = in.get<std::uint64_t>();
+    if (np > in.remaining()) throw ArchiveError(fmt::format("checkpoint claims {} planes", np));
+    std::vector<Plane<D, T>> planes(static_cast<std::size_t>(np));
+    for (auto& pl : planes) {
+      in.get_into(pl.point);
+      in.get_into(pl.normal);
+    }
+    storage_type s;
+    load_storage(in, s);
+    const bool ready = in.get<std::uint8_t>() != 0;
+    T reals[4];
+    for (T& v : reals) v = in.get<T>();
+    const double time = in.get<double>();
+    std::int64_t counts[8];
+    for (auto& v : counts) v = in.get<std::int64_t>();
+    std::vector<std::int64_t> ids_at_build;
+    std::vector<VecT> x_at_build;
+    in.get_vector(ids_at_build, "grain ids at the last list build");
+    in.get_vector(x_at_build, "grain positions at the last list build");
+    ContactHistory<D, T> hist;
+    for (auto* states : {&hist.pairs, &hist.walls}) {
+      const auto n = in.get<std::uint64_t>();
+      if (n > in.remaining()) throw ArchiveError(fmt::format("checkpoint claims {} contact states", n));
+      states->resize(std::size_t(n));
+      for (auto& st : *states) {
+        in.get_into(st.spring);
+        st.overlap = in.get<T>();
+      }
+    }
+    neighbor::NeighborList list;
+    std::optional<detail::search_t<D, T>> search;
+    if (ready) {
+      if (x_at_build.size() != s.size() || ids_at_build.size() != s.size() || hist.walls.size() != s.size() * planes.size())
+        throw ArchiveError(fmt::format("inconsistent grain state: {} grains, {} list positions, {} ids, {} wall states",
+                                       s.size(), x_at_build.size(), ids_at_build.size(), hist.walls.size()));
+      search.emplace(box_, reals[3]);
+      search->build(std::span<const VecT>(x_at_build), neighbor::HalfList{}, list);
+      if (list.pairs() != hist.pairs.size())
+        throw ArchiveError(fmt::format("the rebuilt Verlet list has {} pairs, the saved contact history {}",
+                                       list.pairs(), hist.pairs.size()));
+    }
+    planes_ = std::move(planes);
+    s_ = std::move(s);
+    ready_ = ready;
+    dt_ = reals[0];
+    tc_ = reals[1];
+    skin_ = reals[2];
+    search_cutoff_ = reals[3];
+    time_ = time;
+    steps_ = long(counts[0]);
+    rebuilds_ = long(counts[1]);
+    collisions_ = counts[2];
+    next_id_ = counts[3];
+    contacts_ = std::size_t(counts[4]);
+    wall_contacts_ = std::size_t(counts[5]);
+    initial_overlaps_ = std::size_t(counts[6]);
+    relax_sweeps_ = int(counts[7]);
+    ids_at_build_ = std::move(ids_at_build);
+    x_at_build_ = std::move(x_at_build);
+    hist_.pairs = std::move(hist.pairs);
+    hist_.walls = std::move(hist.walls);
+    list_ = std::move(list);
+    old_list_ = neighbor::NeighborList{};
+    search_ = std::move(search);
+  }
+
   // -------------------------------------------------------------- stepping
   /// One velocity-Verlet step of dt().
   void step() { step_with(ensure_ready()); }
@@ -178,6 +290,12 @@ public:
   }
 
 private:
+  static std::string_view law_name() {
+    if constexpr (requires { law_type::name; }) return law_type::name;
+    else if constexpr (requires { Law::name; }) return Law::name;
+    else return "unnamed";
+  }
+
   T ensure_ready() {
     if (!ready_) setup();
     return dt_;

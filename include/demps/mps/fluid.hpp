@@ -14,10 +14,12 @@
 //   -> n*, (Dn/Dt)* -> free surface -> PPE (eq. 10) -> u = u* - dt/rho grad p -> [DS on the end-of-step
 //   separation r*_ij + dt (u - u*)_ij] -> r = r* + dt (u - u*)
 //   -> health check.
+#include "demps/core/archive.hpp"
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
 #include "demps/core/parallel.hpp"
 #include "demps/core/particle_storage.hpp"
+#include "demps/core/state_archive.hpp"
 #include "demps/core/timer.hpp"
 #include "demps/kernel/kernel_concept.hpp"
 #include "demps/kernel/lattice_reference.hpp"
@@ -147,6 +149,86 @@ public:
 
   /// Checks the scene once (call before the first step; step() calls it when needed).
   void initialize() {
+    check_scene(true);
+    sort_and_build();
+    number_density(kernel_, view(), std::span<T>(particles_.template get<field::NumberDensity>()));
+    initialized_ = true;
+  }
+
+  // ------------------------------------------------------------ checkpoints
+  /// The solver type as a checkpoint records it: dimension, scalar, policies, PPE solver, fields.
+  std::string checkpoint_signature() const {
+    return fmt::format("demps::mps::Fluid<{}, {}> {} ppe={} fields={}", D, scalar_name<T>(), variant(), Solver::name,
+                       field_names(particles_));
+  }
+
+  /// The complete state that the coming steps depend on: the particles in their current order, the
+  /// positions the neighbour list was built from (the list is rebuilt from them on load, bit for bit), time,
+  /// step count, the last dt (a coupling reads it) and the PPE statistics. Not the wall-clock timings.
+  void save_state(ArchiveWriter& out) const {
+    out.tag("mps::Fluid");
+    out.text(checkpoint_signature());
+    save_box(out, box_);
+    out.put(params_.l0);
+    out.put(kernel_.radius());
+    out.put(std::uint8_t(initialized_));
+    out.put(time_);
+    out.put(std::int64_t(step_));
+    out.put(last_dt_);
+    out.put(std::uint8_t(last_limit_));
+    out.put(std::int64_t(ppe_run_.solves));
+    out.put(std::int64_t(ppe_run_.failures));
+    for (double v : {ppe_run_.iterations_sum, ppe_run_.iterations_max, ppe_run_.residual_max, ppe_run_.spmv_sum}) out.put(v);
+    save_storage(out, particles_);
+    out.put_vector(x_built_);
+  }
+
+  /// Replaces the state with a saved one. The fluid must have been built with the same type, box, l0 and
+  /// kernel radius (ArchiveError otherwise); its other parameters are this run's. Nothing changes unless
+  /// the whole block reads correctly.
+  void load_state(ArchiveReader& in) {
+    in.expect("mps::Fluid");
+    check_signature(in, checkpoint_signature());
+    check_box(in, box_);
+    expect_equal(in, params_.l0, "l0");
+    expect_equal(in, kernel_.radius(), "kernel radius");
+    const bool initialized = in.get<std::uint8_t>() != 0;
+    const T time = in.get<T>();
+    const auto step = in.get<std::int64_t>();
+    const T last_dt = in.get<T>();
+    const auto limit = in.get<std::uint8_t>();
+    PpeRunStats run;
+    run.solves = long(in.get<std::int64_t>());
+    run.failures = long(in.get<std::int64_t>());
+    for (double* v : {&run.iterations_sum, &run.iterations_max, &run.residual_max, &run.spmv_sum}) *v = in.get<double>();
+    Storage particles;
+    load_storage(in, particles);
+    std::vector<VecT> x_built;
+    in.get_vector(x_built, "positions at the last neighbour build");
+    if (initialized && x_built.size() != particles.size())
+      throw ArchiveError(fmt::format("{} positions at the last neighbour build for {} particles", x_built.size(),
+                                     particles.size()));
+    particles_ = std::move(particles);
+    x_built_ = std::move(x_built);
+    time_ = time;
+    step_ = long(step);
+    last_dt_ = last_dt;
+    last_limit_ = StepLimit(limit);
+    ppe_run_ = run;
+    forced_dt_ = T(0);
+    initialized_ = false;
+    check_scene(false);  // saved positions are wrapped already (wrapping again could move them by round-off)
+    if (initialized) {
+      cells_.build(std::span<const VecT>(x_built_), neighbor::FullList{}, list_);
+      initialized_ = true;
+    }
+    if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // no setup carried over
+  }
+
+private:
+  /// Positions inside the domain (wrapped on periodic axes when wrap is set), finite velocities, positive
+  /// densities.
+  void check_scene(bool wrap) {
     if (count(ParticleKind::Fluid) == 0)
       throw InvalidParameter("fluid particles", "0", "at least one fluid particle");
     auto& x = particles_.template get<demps::field::Position>();
@@ -158,16 +240,15 @@ public:
         throw InvalidParameter(fmt::format("particle {} position", i), fmt::format("({})", fmt::join(x[i], ", ")),
                                fmt::format("inside the box [{}] - [{}] on non-periodic axes",
                                            fmt::join(box_.lo(), ", "), fmt::join(box_.hi(), ", ")));
-      x[i] = box_.wrap(x[i]);
+      if (wrap) x[i] = box_.wrap(x[i]);
       if (!u[i].allFinite())
         throw InvalidParameter(fmt::format("particle {} velocity", i), "non-finite", "finite values");
       check::positive("particle density", rho[i]);
       check::non_negative("particle viscosity", mu[i]);
     }
-    sort_and_build();
-    number_density(kernel_, view(), std::span<T>(particles_.template get<field::NumberDensity>()));
-    initialized_ = true;
   }
+
+public:
 
   /// Advances one step; returns its dt. Throws NumericalFailure when the state goes bad.
   /// external_acceleration (optional, e.g. from a coupling) is indexed by particle id, not by position in

@@ -9,6 +9,7 @@
 //   ->  fluid force on the grains (eqs. 6-7, 9)          ->  DEM sub-steps over the same dt (eqs. 19-23).
 // With coupling::NoCoupling the step is exactly the fluid's step followed by grains.advance(dt), and the
 // scheme adds nothing to the solver's size. A scene without grains skips the DEM part.
+#include "demps/core/archive.hpp"
 #include "demps/core/box.hpp"
 #include "demps/core/timer.hpp"
 #include "demps/coupling/no_coupling.hpp"
@@ -54,6 +55,25 @@ public:
   /// DEM sub-steps taken in the last coupled step.
   int last_substeps() const noexcept { return substeps_; }
   const CoupledTimings& timings() const noexcept { return timings_; }
+
+  /// Checkpoints (io/checkpoint.hpp): the scheme's name, then both solvers' states, then the scheme's own
+  /// state if it carries any from one step to the next (VolumeFraction recomputes everything per step).
+  void save_state(ArchiveWriter& out) const {
+    out.tag("Coupled");
+    out.text(variant());
+    fluid_.save_state(out);
+    grains_.save_state(out);
+    if constexpr (requires { scheme_.save_state(out); }) scheme_.save_state(out);
+    out.put(std::int32_t(substeps_));
+  }
+  void load_state(ArchiveReader& in) {
+    in.expect("Coupled");
+    check_signature(in, variant());
+    fluid_.load_state(in);
+    grains_.load_state(in);
+    if constexpr (requires { scheme_.load_state(in); }) scheme_.load_state(in);
+    substeps_ = int(in.get<std::int32_t>());
+  }
 
   /// One coupled step; returns its dt (the fluid's).
   T step() {
