@@ -30,7 +30,9 @@ set(DEMPS_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with python3-vtk9 and
 # Long validation runs live under tests/validation and carry the 'validation' label (not in the default run).
 file(GLOB_RECURSE demps_unit_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp")
 foreach(src IN LISTS demps_unit_tests)
-  if(src MATCHES "/validation/")
+  if(src MATCHES "/examples/" AND NOT DEMPS_BUILD_EXAMPLES)
+    continue()  # end-to-end tests of the example programs need them built
+  elseif(src MATCHES "/validation/")
     demps_add_catch_test(${src} LABELS validation)
   elseif(NOT src MATCHES "/package/")
     demps_add_catch_test(${src})

@@ -1,6 +1,8 @@
 #pragma once
 // What the DEM-MPS examples (settling, sheetflow) share: the fluid variant dispatch for the coupled solver,
-// the grain type with a fluid force, VTK output of fluid and grains, and the closing summary.
+// the grain type with a fluid force, VTK output of fluid and grains, checkpoints and the closing summary.
+#include "common/checkpointing.hpp"
+
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
 #include <demps/io/progress.hpp>
@@ -10,6 +12,7 @@
 #include <demps/mps/variants.hpp>
 #include <demps/solver.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,6 +37,13 @@ public:
       fluid_.emplace(out, "fluid");
       grains_.emplace(out, "grains");
     }
+  }
+  /// After a restart at time t: continue both series after their frames before t.
+  void resume_before(double t) {
+    if (!fluid_) return;
+    fluid_->resume_before(t);
+    grains_->resume_before(t);
+    next_ = std::ceil(t / every_ - 1e-9) * every_;
   }
   template <class Solver>
   void maybe_write(const Solver& s, double& output_seconds) {

@@ -1,6 +1,8 @@
 #pragma once
-// What the MPS examples share: the common flags, the variant x dimension dispatch, VTK output of a fluid
-// and the closing summary. Each example keeps only its scene and its metrics.
+// What the MPS examples share: the common flags, the variant x dimension dispatch, VTK output of a fluid,
+// checkpoints and the closing summary. Each example keeps only its scene and its metrics.
+#include "common/checkpointing.hpp"
+
 #include <demps/core/parallel.hpp>
 #include <demps/core/timer.hpp>
 #include <demps/io/cli.hpp>
@@ -30,6 +32,7 @@ struct MpsFlags {
   double dt_max = 0;  // 0: the example's default
   double surface_beta = 0, surface_gamma = 0;  // 0: from the lattice
   bool quiet = false;
+  CheckpointFlags checkpoint;
 };
 
 inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
@@ -45,6 +48,7 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--surface-beta", f.surface_beta, "free surface if n < beta n0 (0: from the lattice)").at_least(0.0).less_than(1.0);
   cli.add("--surface-gamma", f.surface_gamma, "free surface if neighbour asymmetry > gamma (0: from the lattice)").at_least(0.0).at_most(100.0);
   cli.add("--quiet", f.quiet, "no progress line");
+  add_checkpoint_flags(cli, f.checkpoint);
 }
 
 /// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension, double).
@@ -97,17 +101,22 @@ void write_fluid_vtk(io::VtuSeries& series, const Fluid& fluid) {
   series.write(io::make_vtu_frame(fluid.particles()), double(fluid.time()));
 }
 
-/// Drives a fluid to end_time with progress, optional VTK every vtk_every, and a callback after each step.
+/// Drives a fluid to end_time with progress, optional VTK every vtk_every, checkpoints, and a callback after
+/// each step. With --restart the fluid's state (scene included) comes from the checkpoint and the VTK series
+/// continues after the frames written before the restart time.
 template <class Fluid, class After>
 double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&& after) {
+  Checkpointer checkpoints(f.checkpoint);
+  const bool restarted = restart_if_asked(f.checkpoint, fluid);
   std::optional<io::VtuSeries> series;
   if (f.vtk) series.emplace(std::filesystem::path(f.out), "particles");
+  if (series && restarted) series->resume_before(double(fluid.time()));
   io::ProgressOptions po;
   po.end_time = f.end_time;
   po.quiet = f.quiet;
   io::ProgressLine progress(po);
   Stopwatch wall;
-  double next_frame = 0;
+  double next_frame = restarted ? std::ceil(double(fluid.time()) / f.vtk_every - 1e-9) * f.vtk_every : 0.0;
   auto frame = [&] {
     if (series && fluid.time() >= next_frame - 1e-12) {
       ScopedTimer t(output_seconds);
@@ -115,14 +124,16 @@ double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&
       next_frame += f.vtk_every;
     }
   };
-  fluid.initialize();
+  if (!restarted) fluid.initialize();
   frame();
   fluid.run_until(typename Fluid::scalar(f.end_time), [&](const Fluid& fl) {
     after(fl);
     frame();
+    checkpoints.after_step(fl, output_seconds);
     progress.update(fl.steps(), double(fl.time()),
                     fmt::format("dt {:.2e}  PPE {} it", double(fl.last_dt()), fl.last_ppe().iterations));
   });
+  checkpoints.finish(fluid, output_seconds);
   progress.finish();
   return wall.seconds();
 }

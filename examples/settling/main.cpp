@@ -24,6 +24,7 @@ struct Options {
   double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
   int threads = 0;
   bool vtk = false, quiet = false;
+  examples::CheckpointFlags checkpoint;
 };
 
 template <class Fluid, class Rotation>
@@ -70,7 +71,11 @@ void run(const Options& o) {
     if (a < 2) grains.add_plane(dem::Plane<3, T>(tank.hi, -n));
   }
 
+  // with --restart the state (scene included) comes from the checkpoint; the trajectory starts there
+  examples::Checkpointer checkpoints(o.checkpoint);
+  const bool restarted = examples::restart_if_asked(o.checkpoint, solver);
   examples::CoupledVtk vtk(o.vtk, o.out, o.vtk_every);
+  if (restarted) vtk.resume_before(double(solver.time()));
   io::ProgressOptions po;
   po.end_time = o.end_time;
   po.quiet = o.quiet;
@@ -78,9 +83,10 @@ void run(const Options& o) {
   std::vector<double> ts, zs, ws;
   double output_seconds = 0, max_disp = 0;
   Stopwatch wall;
-  solver.fluid().initialize();
+  if (!restarted) solver.fluid().initialize();
   vtk.maybe_write(solver, output_seconds);
   solver.run_until(o.end_time, [&](const Solver& s) {
+    checkpoints.after_step(s, output_seconds);
     const auto& gs = s.grains().storage();
     const V x = gs.template get<dem::field::Position>()[0], v = gs.template get<dem::field::Velocity>()[0];
     ts.push_back(double(s.time()));
@@ -92,6 +98,7 @@ void run(const Options& o) {
                     fmt::format("z {:.4f} m  w {:+.4f} m/s  PPE {} it  DEM {}", x[2], v[2],
                                 s.fluid().last_ppe().iterations, s.last_substeps()));
   });
+  checkpoints.finish(solver, output_seconds);
   progress.finish();
   const double wall_s = wall.seconds();
 
@@ -138,7 +145,9 @@ int main_impl(int argc, char** argv) {
   cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");
   cli.add("--vtk-every", o.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
   cli.add("--quiet", o.quiet, "no progress line");
+  examples::add_checkpoint_flags(cli, o.checkpoint);
   if (cli.parse(argc, argv) == io::ParseResult::help) return 0;
+  examples::validate(o.checkpoint);
   if (o.release_d >= o.depth_d - 2)
     throw InvalidParameter("--release", fmt::format("{}", o.release_d), fmt::format("< --depth - 2 = {}", o.depth_d - 2));
   if (o.width_d * o.d < 4 * o.l0)

@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 using namespace demps;
 using sheetflow::V;
@@ -32,6 +33,23 @@ struct Options {
   int threads = 0;
   std::uint64_t seed = 2024;
   bool paper_scale = false, vtk = false, quiet = false, lattice_bed = false;
+  examples::CheckpointFlags checkpoint;
+};
+
+/// What a sheetflow checkpoint holds besides the solver: the poured bed's surface and packing (the friction
+/// band and the channel height are set from them before the solver exists).
+template <class Solver>
+struct SheetflowState {
+  const Solver& solver;
+  double bed_top, bed_packing;
+  auto time() const { return solver.time(); }
+  long steps() const { return solver.steps(); }
+  void save_state(ArchiveWriter& out) const {
+    out.tag("sheetflow");
+    out.put(bed_top);
+    out.put(bed_packing);
+    solver.save_state(out);
+  }
 };
 
 using Law = dem::LinearSpringDashpot<dem::HeightInterpolatedFriction>;
@@ -53,8 +71,27 @@ void run(const Options& o) {
   lp.restitution = o.restitution;
   lp.friction.mu_deposit = o.mu_deposit;
   lp.friction.mu_sheet = o.mu_sheet;
-  std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
-  const sheetflow::Bed bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time, o.lattice_bed);
+  // a restart reads the bed's surface from the checkpoint and skips the pour (the grains come from the file)
+  std::optional<ArchiveReader> restart;
+  sheetflow::Bed bed;
+  auto restart_context = [&](auto&& fn) {
+    try {
+      fn();
+    } catch (const ArchiveError& e) {
+      throw ArchiveError(fmt::format("cannot restart from '{}': {}", o.checkpoint.restart, e.what()));
+    }
+  };
+  if (!o.checkpoint.restart.empty()) {
+    restart.emplace(io::open_checkpoint(o.checkpoint.restart));
+    restart_context([&] {
+      restart->expect("sheetflow");
+      bed.top = restart->get<double>();
+      bed.packing = restart->get<double>();
+    });
+  } else {
+    std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
+    bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time, o.lattice_bed);
+  }
   // the paper's friction band: tan 21 deg at and below the deposit, tan 14 deg from the bed surface up
   lp.friction.height_deposit = bed.top - o.band_d * o.d;
   lp.friction.height_sheet = bed.top;
@@ -80,13 +117,22 @@ void run(const Options& o) {
   Solver solver(tank.domain(), fp, gp, lp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
-  scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
-  scene::build_fluid_block(V::Zero().eval(), V(c.length, c.width, surface), o.l0,
-                           [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
-  for (std::size_t i = 0; i < bed.x.size(); ++i) grains.add(bed.x[i], o.d / 2, o.s * rho_l, V::Zero(), bed.fixed[i] != 0);
-  grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitZ()));
-  grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitY()));
-  grains.add_plane(dem::Plane<3, double>(V(0, c.width, 0), -V::UnitY()));
+  if (restart) {
+    restart_context([&] {
+      solver.load_state(*restart);
+      if (!restart->at_end()) throw ArchiveError(fmt::format("{} bytes left after the state", restart->remaining()));
+    });
+    std::printf("restarted from %s at t = %.6g s, step %ld\n", o.checkpoint.restart.c_str(), double(solver.time()),
+                long(solver.steps()));
+  } else {
+    scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
+    scene::build_fluid_block(V::Zero().eval(), V(c.length, c.width, surface), o.l0,
+                             [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
+    for (std::size_t i = 0; i < bed.x.size(); ++i) grains.add(bed.x[i], o.d / 2, o.s * rho_l, V::Zero(), bed.fixed[i] != 0);
+    grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitZ()));
+    grains.add_plane(dem::Plane<3, double>(V::Zero(), V::UnitY()));
+    grains.add_plane(dem::Plane<3, double>(V(0, c.width, 0), -V::UnitY()));
+  }
   const std::size_t n_fluid = fluid.count(mps::ParticleKind::Fluid), n_grains = grains.size();
   std::printf("sheetflow: %zu grains (bed top %.4f m, packing %.3f), %zu fluid + %zu wall/dummy particles, slope %.3g deg\n",
               n_grains, bed.top, bed.packing, n_fluid, fluid.particles().size() - n_fluid, o.slope);
@@ -108,17 +154,33 @@ void run(const Options& o) {
   double u_grain_now = std::numeric_limits<double>::quiet_NaN();
   // the time series is appended as the run goes (a run stopped by a failure keeps what it had)
   io::CsvAppender series(std::filesystem::path(o.out) / "timeseries.csv",
-                         {"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"});
+                         {"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"},
+                         restart ? io::CsvAppender::Mode::append : io::CsvAppender::Mode::truncate,
+                         double(solver.time()));
   std::vector<std::int64_t> last_collisions(n_grains, 0), dcoll(n_grains, 0);
+  if (restart) {  // collision counters are cumulative: count from the restart on
+    const auto& gs = grains.storage();
+    for (std::size_t i = 0; i < n_grains; ++i)
+      last_collisions[std::size_t(gs.template get<dem::field::Id>()[i])] = gs.template get<dem::field::Collisions>()[i];
+  }
+  const double steps_before = double(solver.steps()), dem_steps_before = double(grains.steps());
   std::vector<V> gravity_force(n_grains);
-  double last_sample = 0, next_sample = 0, output_seconds = 0;
+  const double t0 = double(solver.time());
+  double last_sample = t0, next_sample = restart ? std::ceil(t0 / o.sample_every - 1e-9) * o.sample_every : 0.0;
+  double output_seconds = 0;
+  if (restart && t0 > sample_start)
+    std::printf("note: the profiles average from the restart at t = %.4g s, not from --sample-start = %.4g s\n", t0,
+                sample_start);
   examples::CoupledVtk vtk(o.vtk, o.out, o.vtk_every);
+  if (restart) vtk.resume_before(t0);
+  examples::Checkpointer checkpoints(o.checkpoint);
+  const SheetflowState<Solver> state{solver, bed.top, bed.packing};
   io::ProgressOptions po;
   po.end_time = o.end_time;
   po.quiet = o.quiet;
   io::ProgressLine progress(po);
   Stopwatch wall;
-  solver.fluid().initialize();
+  if (!restart) solver.fluid().initialize();
   vtk.maybe_write(solver, output_seconds);
   auto sample = [&](const Solver& sv) {
     const auto& gs = sv.grains().storage();
@@ -162,10 +224,12 @@ void run(const Options& o) {
       next_sample += o.sample_every;
     }
     vtk.maybe_write(sv, output_seconds);
+    checkpoints.after_step(state, output_seconds);
     progress.update(sv.steps(), double(sv.time()),
                     fmt::format("u_grain {:+.3f} m/s  PPE {} it  DEM x{}", u_grain_now,
                                 sv.fluid().last_ppe().iterations, sv.last_substeps()));
   });
+  checkpoints.finish(state, output_seconds);
   progress.finish();
   const double wall_s = wall.seconds();
 
@@ -186,8 +250,10 @@ void run(const Options& o) {
   }
   // the paper-scale projection: the same cost per particle-step and grain-step, the paper's counts, the
   // same mean dt and DEM sub-steps per fluid step (a first-order estimate; docs/results/sheetflow.md)
-  const double steps = double(solver.steps()), mean_dt = double(solver.time()) / std::max(steps, 1.0);
-  const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps());
+  // (a restarted run's timings cover only the steps since the restart)
+  const double steps = double(solver.steps()) - steps_before;
+  const double mean_dt = (double(solver.time()) - t0) / std::max(steps, 1.0);
+  const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps()) - dem_steps_before;
   const auto& ct = solver.timings();
   const double fluid_cost = ct.fluid / std::max(steps * fluid_total, 1.0);
   const double dem_cost = ct.dem / std::max(dem_steps * double(n_grains), 1.0);
@@ -247,7 +313,9 @@ int main_impl(int argc, char** argv) {
   cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");
   cli.add("--vtk-every", o.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
   cli.add("--quiet", o.quiet, "no progress line");
+  examples::add_checkpoint_flags(cli, o.checkpoint);
   if (cli.parse(argc, argv) == io::ParseResult::help) return 0;
+  examples::validate(o.checkpoint);
   if (o.paper_scale) {  // 20 cm wide; length, bed and water depth sized to the paper's particle counts
     o.width_d = 0.2 / o.d;
     o.length_d = 46;

@@ -2,6 +2,7 @@
 // Output, reporting and command line: VTK (.vtu/.pvd), CSV, summary.json, progress line, timing breakdown,
 // flags and the main() wrapper. See docs/io.md.
 #include "demps/io/atomic_file.hpp"
+#include "demps/io/checkpoint.hpp"
 #include "demps/io/cli.hpp"
 #include "demps/io/csv_writer.hpp"
 #include "demps/io/io_error.hpp"

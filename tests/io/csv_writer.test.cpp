@@ -108,3 +108,17 @@ TEST_CASE("CSV appender flushes every row and continues a file after a restart",
   { io::CsvAppender a(dir / "cut.csv", {"time", "energy"}, io::CsvAppender::Mode::append); a.row({1.0, 2.0}); }
   CHECK(demps_test::read_file(dir / "cut.csv") == "time,energy\n1,2\n");
 }
+
+TEST_CASE("CSV appender after a restart cuts the rows written after the restart time", "[io][csv][checkpoint]") {
+  TempDir dir;
+  const auto p = dir / "ts.csv";
+  {
+    io::CsvAppender a(p, {"t", "u"});
+    for (double t : {0.0, 0.1, 0.2, 0.3}) a.row({t, 2 * t});
+  }
+  {
+    io::CsvAppender a(p, {"t", "u"}, io::CsvAppender::Mode::append, 0.1);
+    a.row({0.2, 7.0});
+  }
+  CHECK(demps_test::read_file(p) == "t,u\n0,0\n0.1,0.2\n0.2,7\n");
+}

@@ -71,3 +71,26 @@ TEST_CASE("PVD entries are stored relative to the collection's directory", "[io]
   CHECK(text.find("file=\"../c.vtu\"") != std::string::npos);
   CHECK_THROWS_AS(io::VtuSeries(dir.path(), "a/b"), InvalidParameter);
 }
+
+TEST_CASE("PVD resume after a restart keeps the frames up to the restart time, exactly", "[io][pvd][checkpoint]") {
+  TempDir dir;
+  const double t1 = 0.1 + 0.2;  // a time that prints with 17 digits
+  {
+    io::PvdWriter pvd(dir / "run.pvd");
+    pvd.add(0.0, dir / "f_0.vtu");
+    pvd.add(t1, dir / "a&b.vtu");  // escaped in the XML, unescaped on reading
+    pvd.add(0.5, dir / "f_2.vtu");
+    pvd.add(0.7, dir / "f_3.vtu");
+  }
+  io::PvdWriter resumed(dir / "run.pvd");
+  resumed.resume_before(0.5);
+  REQUIRE(resumed.entries().size() == 3);
+  CHECK(resumed.entries()[1].time == t1);
+  CHECK(resumed.entries()[1].file == "a&b.vtu");
+  CHECK(resumed.entries()[2].time == 0.5);
+  resumed.resume_before(0.4);  // the file was rewritten with the three kept frames
+  CHECK(resumed.entries().size() == 2);
+  io::PvdWriter none(dir / "absent.pvd");
+  none.resume_before(1.0);
+  CHECK(none.entries().empty());
+}

@@ -28,10 +28,11 @@ inline constexpr std::uint32_t checkpoint_format_version = 1;
 inline constexpr std::array<char, 8> checkpoint_magic{'D', 'E', 'M', 'P', 'S', 'C', 'K', 'P'};
 
 template <class S>
-concept Checkpointable = requires(const S& cs, S& s, ArchiveWriter& w, ArchiveReader& r) {
-  cs.save_state(w);
-  s.load_state(r);
-};
+concept SavesState = requires(const S& s, ArchiveWriter& w) { s.save_state(w); };
+template <class S>
+concept LoadsState = requires(S& s, ArchiveReader& r) { s.load_state(r); };
+template <class S>
+concept Checkpointable = SavesState<S> && LoadsState<S>;
 
 namespace detail {
 inline std::uint64_t fnv1a(const std::byte* p, std::size_t n) noexcept {
@@ -65,7 +66,7 @@ inline std::filesystem::path checkpoint_path(const std::string& pattern, long st
 }
 
 /// Writes solver's state to path atomically.
-template <Checkpointable S>
+template <SavesState S>
 void write_checkpoint(const std::filesystem::path& path, const S& solver) {
   ArchiveWriter w;
   solver.save_state(w);
@@ -85,11 +86,11 @@ void write_checkpoint(const std::filesystem::path& path, const S& solver) {
   file.commit();
 }
 
-/// Reads a checkpoint into solver (which must have been built with the same type, box and spacing).
-/// Throws ArchiveError, naming the file and what does not match, and leaves nothing half-read unnoticed.
-template <Checkpointable S>
-void read_checkpoint(const std::filesystem::path& path, S& solver) {
-  auto fail = [&](const std::string& what) -> ArchiveError {
+/// Opens a checkpoint and checks its frame (magic, version, byte order, length, checksum); returns a reader
+/// positioned at the payload, for callers that read a block of their own before the solver's state.
+/// Throws ArchiveError naming the file and the reason.
+inline ArchiveReader open_checkpoint(const std::filesystem::path& path) {
+  auto fail = [&](const std::string& what) {
     return ArchiveError(fmt::format("cannot restart from '{}': {}", path.string(), what));
   };
   std::vector<std::byte> bytes;
@@ -115,13 +116,30 @@ void read_checkpoint(const std::filesystem::path& path, S& solver) {
   const std::size_t begin = detail::checkpoint_header_bytes, end = begin + std::size_t(length);
   if (detail::read_raw<std::uint64_t>(bytes, end) != detail::fnv1a(bytes.data() + begin, std::size_t(length)))
     throw fail("checksum mismatch (the file is corrupt)");
-  ArchiveReader r(std::move(bytes), begin, end);
+  return ArchiveReader(std::move(bytes), begin, end);
+}
+
+/// Runs fn(reader) on an opened checkpoint; an ArchiveError from fn gets the file's name, and bytes left
+/// unread afterwards are an error (the file was written by something else).
+template <class F>
+void read_checkpoint_with(const std::filesystem::path& path, F&& fn) {
+  ArchiveReader r = open_checkpoint(path);
   try {
-    solver.load_state(r);
+    fn(r);
   } catch (const ArchiveError& e) {
-    throw fail(e.what());
+    throw ArchiveError(fmt::format("cannot restart from '{}': {}", path.string(), e.what()));
   }
-  if (!r.at_end()) throw fail(fmt::format("{} bytes left after the state was read", r.remaining()));
+  if (!r.at_end())
+    throw ArchiveError(fmt::format("cannot restart from '{}': {} bytes left after the state was read", path.string(),
+                                   r.remaining()));
+}
+
+/// Reads a checkpoint into solver (which must have been built with the same type, box and spacing).
+/// Throws ArchiveError, naming the file and what does not match. A Fluid or Grains that refuses a checkpoint
+/// is unchanged; a Coupled solver may have taken its fluid's part already: do not step it after a refusal.
+template <LoadsState S>
+void read_checkpoint(const std::filesystem::path& path, S& solver) {
+  read_checkpoint_with(path, [&](ArchiveReader& r) { solver.load_state(r); });
 }
 
 }  // namespace demps::io

@@ -14,10 +14,12 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <limits>
 #include <ranges>
 #include <span>
 #include <string>
@@ -124,12 +126,15 @@ public:
     append     ///< continue an existing file with the same header (e.g. after a restart); create if absent
   };
 
-  CsvAppender(std::filesystem::path path, std::vector<std::string> header, Mode mode = Mode::truncate)
+  /// In append mode, rows whose first column is greater than keep_up_to are cut first: a run restarted
+  /// from a checkpoint at time t passes t, so the rows the stopped run wrote after its checkpoint go.
+  CsvAppender(std::filesystem::path path, std::vector<std::string> header, Mode mode = Mode::truncate,
+              double keep_up_to = std::numeric_limits<double>::infinity())
       : path_(std::move(path)), columns_(header.size()) {
     detail::check_header(header);
     const std::string header_line = detail::csv_header_line(header);
     bool need_header = true;
-    if (mode == Mode::append) need_header = !prepare_append(header_line);
+    if (mode == Mode::append) need_header = !prepare_append(header_line, keep_up_to);
     errno = 0;
     file_ = std::fopen(path_.c_str(), mode == Mode::append ? "ab" : "wb");
     if (!file_) throw IoError(path_, fmt::format("cannot open: {}", detail::errno_text(errno)));
@@ -154,7 +159,7 @@ public:
 
 private:
   /// True when the file exists with this header (then no header is written). Cuts a partial last line.
-  bool prepare_append(const std::string& header_line) {
+  bool prepare_append(const std::string& header_line, double keep_up_to) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::exists(path_, ec) || fs::file_size(path_, ec) == 0) return false;
@@ -170,7 +175,12 @@ private:
     if (content.compare(0, header_line.size(), header_line) != 0)
       throw IoError(path_, fmt::format("cannot append: the existing header differs from '{}'",
                                        header_line.substr(0, header_line.size() - 1)));
-    const std::size_t complete = content.rfind('\n') + 1;  // the header ends with '\n', so found
+    std::size_t complete = content.rfind('\n') + 1;  // the header ends with '\n', so found
+    for (std::size_t at = header_line.size(); at < complete; at = content.find('\n', at) + 1)
+      if (std::strtod(content.c_str() + at, nullptr) > keep_up_to) {
+        complete = at;
+        break;
+      }
     if (complete != content.size()) {
       fs::resize_file(path_, complete, ec);
       if (ec) throw IoError(path_, fmt::format("cannot cut the partial last line: {}", ec.message()));

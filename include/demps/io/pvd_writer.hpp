@@ -7,6 +7,8 @@
 #include "demps/io/xml_escape.hpp"
 
 #include <bit>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iterator>
 #include <string>
@@ -36,6 +38,30 @@ public:
     write();
   }
 
+  /// Continue a collection after a restart at time t: the frames this .pvd (if it exists) lists at or
+  /// before t are kept, later ones (written after the checkpoint by the run that stopped) are dropped, and
+  /// the .pvd is rewritten. Reads only what write() writes.
+  void resume_before(double t) {
+    entries_.clear();
+    std::FILE* f = std::fopen(path_.c_str(), "rb");
+    if (!f) return;
+    std::string text;
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+    std::fclose(f);
+    const std::string key_t = "timestep=\"", key_f = "file=\"";
+    for (std::size_t at = text.find("<DataSet "); at != std::string::npos; at = text.find("<DataSet ", at + 1)) {
+      const std::size_t end = text.find("/>", at), pt = text.find(key_t, at), pf = text.find(key_f, at);
+      if (end == std::string::npos || pt > end || pf > end) break;
+      const double time = std::strtod(text.c_str() + pt + key_t.size(), nullptr);
+      const std::size_t fb = pf + key_f.size(), fe = text.find('"', fb);
+      if (!(time <= t) || fe > end) break;  // frames are in time order: the rest is after the restart
+      entries_.push_back({time, xml_unescape(text.substr(fb, fe - fb))});
+    }
+    write();
+  }
+
   /// Rewrite the .pvd from entries() (atomically).
   void write() const {
     std::string xml;
@@ -52,6 +78,26 @@ public:
   }
 
 private:
+  static std::string xml_unescape(const std::string& s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s[i] != '&') {
+        out += s[i];
+        continue;
+      }
+      bool matched = false;
+      for (const auto& [ent, ch] : {std::pair{"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}})
+        if (s.compare(i, std::char_traits<char>::length(ent), ent) == 0) {
+          out += ch;
+          i += std::char_traits<char>::length(ent) - 1;
+          matched = true;
+          break;
+        }
+      if (!matched) out += s[i];
+    }
+    return out;
+  }
+
   std::string relative_to_collection(const std::filesystem::path& dataset) const {
     namespace fs = std::filesystem;
     const fs::path base = fs::absolute(path_).lexically_normal().parent_path();

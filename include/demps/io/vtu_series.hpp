@@ -38,6 +38,9 @@ public:
     return file;
   }
 
+  /// After a restart at time t: keep the frames listed at or before t, number the next one after them.
+  void resume_before(double t) { pvd_.resume_before(t); }
+
   std::size_t frames() const noexcept { return pvd_.entries().size(); }
   const PvdWriter& collection() const noexcept { return pvd_; }
   const std::filesystem::path& directory() const noexcept { return dir_; }
