@@ -7,3 +7,6 @@ foreach(src IN LISTS demps_benchmarks)
   demps_add_program(bench_${stem} ${src})
   target_include_directories(bench_${stem} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
+
+# The stability table driver (scripts/stability_table.sh).
+add_subdirectory(stability)
