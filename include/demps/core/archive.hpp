@@ -163,7 +163,7 @@ private:
 template <class V>
 void expect_equal(ArchiveReader& in, const V& current, std::string_view what) {
   const V saved = in.template get<V>();
-  bool same;
+  bool same = false;
   if constexpr (detail::ArchiveNumber<V>) same = saved == current;
   else same = (saved.array() == current.array()).all();
   if (!same) {

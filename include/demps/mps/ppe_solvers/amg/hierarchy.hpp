@@ -263,7 +263,7 @@ private:
       L.x.setZero(n);
       L.t.setZero(n);
     }
-    const bool fine = &L == &levels_[0];  // set_fine already has the row sums
+    const bool fine = &L == levels_.data();  // set_fine already has the row sums
     kernels::for_blocks(n, [&](Index lo, Index hi, int) {
       for (Index i = lo; i < hi; ++i) {
         S diag = S(0), sq = S(0);
