@@ -3,13 +3,17 @@
 #   scripts/setup-debian.sh            build + tests + plots
 #   scripts/setup-debian.sh --bench    also the benchmark peers (nanoflann, LIGGGHTS, LAMMPS, OpenMPI)
 #   scripts/setup-debian.sh --docs     also doxygen
+#   scripts/setup-debian.sh --tidy     also clang-tidy (scripts/check-tidy.sh)
+#   scripts/setup-debian.sh --tsan     also clang and LLVM's OpenMP runtime with Archer (check-sanitizers.sh thread)
 set -euo pipefail
 packages=(g++ cmake ninja-build make libeigen3-dev libfmt-dev catch2 python3-matplotlib python3-numpy python3-vtk9)
 for arg in "$@"; do
   case "$arg" in
     --bench) packages+=(libnanoflann-dev liggghts lammps openmpi-bin) ;;
     --docs) packages+=(doxygen graphviz) ;;
-    *) echo "setup-debian.sh: unknown option '$arg' (allowed: --bench, --docs)" >&2; exit 1 ;;
+    --tidy) packages+=(clang-tidy) ;;
+    --tsan) packages+=(clang libclang-rt-dev libomp-dev) ;;
+    *) echo "setup-debian.sh: unknown option '$arg' (allowed: --bench, --docs, --tidy, --tsan)" >&2; exit 1 ;;
   esac
 done
 missing=()
