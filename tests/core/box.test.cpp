@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 using namespace demps;
 
@@ -32,4 +33,25 @@ TEST_CASE("Box refuses inverted or non-finite bounds", "[core][box][errors]") {
   CHECK_THROWS_AS((Box<2, double>(V(0, 0), V(1, 0))), InvalidParameter);
   CHECK_THROWS_WITH((Box<2, double>(V(0, 0), V(-1, 1))), Catch::Contains("box.hi[0]"));
   CHECK_THROWS_AS((Box<2, double>(V(0, std::nan("")), V(1, 1))), InvalidParameter);
+}
+
+TEST_CASE("nearest_image equals minimum_image bit for bit for pairs closer than half a period", "[core][box]") {
+  const Box<3, double> box(Vec<3, double>(-0.05, 0.0, 0.0), Vec<3, double>(0.137, 1.0, 1.0), {true, false, true});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int near = 0;
+  for (int k = 0; k < 200000; ++k) {
+    // two wrapped positions, one of them up to half a period outside (a grain between list builds)
+    Vec<3, double> a = box.wrap(Vec<3, double>(-0.05 + 0.187 * u(rng), u(rng), u(rng)));
+    Vec<3, double> b = box.wrap(Vec<3, double>(-0.05 + 0.187 * u(rng), u(rng), u(rng)));
+    b[0] += 0.187 * (u(rng) - 0.5) * (k % 2);
+    const Vec<3, double> d = b - a, m = box.minimum_image(d), n = box.nearest_image(d);
+    if (std::abs(m[0]) < 0.49 * 0.187 && std::abs(m[2]) < 0.49) {
+      ++near;
+      REQUIRE(m == n);
+    }
+    REQUIRE(std::abs(n[0]) <= 0.5 * 0.187 * (1 + 1e-12));  // and always a minimum image
+    REQUIRE(std::abs(n[2]) <= 0.5 * (1 + 1e-12));
+  }
+  CHECK(near > 50000);
 }

@@ -48,6 +48,21 @@ public:
     return d;
   }
 
+  /// minimum_image for the displacement between two nearly wrapped positions (|d[a]| < 1.5 L on every
+  /// periodic axis, as between particles wrapped after every move or at every list build): compares instead
+  /// of dividing and rounding
+  /// (std::round is a library call), for the pair loops. Bit-identical to minimum_image wherever
+  /// |d[a]| != L/2, i.e. for every pair closer than half a period.
+  VecT nearest_image(VecT d) const noexcept {
+    for (int a = 0; a < D; ++a)
+      if (periodic_[a]) {
+        const T L = length(a);
+        if (d[a] > T(0.5) * L) d[a] -= L;
+        else if (d[a] < T(-0.5) * L) d[a] += L;
+      }
+    return d;
+  }
+
   /// Displacement from a to b (b - a) under the minimum-image convention.
   VecT displacement(const VecT& a, const VecT& b) const noexcept { return minimum_image(b - a); }
 

@@ -506,17 +506,9 @@ private:
                              steps_, time_, long(s_.template get<field::Id>()[std::size_t(bad)]));
   }
 
-  /// The minimum image of a displacement within one period of the nearest (grains are wrapped at each list
-  /// build and move less than skin/2 between builds, and periods are >= 2 cutoffs): compares, no rounding.
-  DEMPS_DEM_INLINE VecT nearest_image(VecT d) const noexcept {
-    for (int a = 0; a < D; ++a)
-      if (box_.periodic(a)) {
-        const T L = box_.length(a);
-        if (d[a] > T(0.5) * L) d[a] -= L;
-        else if (d[a] < T(-0.5) * L) d[a] += L;
-      }
-    return d;
-  }
+  /// The minimum image of a displacement (grains are wrapped at each list build and move less than skin/2
+  /// between builds, and periods are >= 2 cutoffs, so Box::nearest_image's precondition holds).
+  DEMPS_DEM_INLINE VecT nearest_image(const VecT& d) const noexcept { return box_.nearest_image(d); }
 
   static Ang zero_ang() noexcept {
     if constexpr (D == 2)

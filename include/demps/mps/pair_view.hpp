@@ -30,7 +30,7 @@ struct PairView {
     const T re2 = re * re;
     for (const Index jj : list.of(static_cast<Index>(i))) {
       const auto j = static_cast<std::size_t>(jj);
-      const Vec<D, T> d = box.minimum_image(x[j] - xi);
+      const Vec<D, T> d = box.nearest_image(x[j] - xi);  // positions are wrapped after every move
       const T r2 = d.squaredNorm();
       if (r2 >= re2 || r2 == T(0)) continue;
       f(j, d, std::sqrt(r2));
