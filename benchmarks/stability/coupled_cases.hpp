@@ -140,7 +140,7 @@ struct CoupledScene {
 };
 
 /// One grain of specific density s in still water, released 4 d below the surface (s > 1), at mid depth
-/// (s = 1) or 4 d above the floor (s < 1). 3D: tank 10 d x 10 d, 20 d of water, l0 = d, 0.6 s (the settling
+/// (s = 1) or 4 d above the floor (s < 1); no_grain: the same tank and time-step settings without it. 3D: tank 10 d x 10 d, 20 d of water, l0 = d, 0.6 s (the settling
 /// example's tank, shallower). 2D: 0.06 m wide, 0.1 m of water, l0 = d / 2, 1 s.
 template <int D>
 void density(const Options& o, Result& r, EnergyRecord& rec) {
@@ -161,11 +161,13 @@ void density(const Options& o, Result& r, EnergyRecord& rec) {
   const double z0 = o.s > 1 ? H - 4 * grain_d : (o.s < 1 ? 4 * grain_d : H / 2);
   V x0 = 0.5 * water;
   x0[D - 1] = z0;
-  c.solver.grains().add(x0, grain_d / 2, o.s * rho_l);
+  if (!o.no_grain) c.solver.grains().add(x0, grain_d / 2, o.s * rho_l);
   const double z_rest = o.s > 1 ? grain_d / 2 : (o.s < 1 ? H : z0);
-  const double e_avail = c.grain_pe(o.s, z0) - c.grain_pe(o.s, z_rest);
+  const double e_avail = o.no_grain ? 0.0 : c.grain_pe(o.s, z0) - c.grain_pe(o.s, z_rest);
+  r.metric("grains", o.no_grain ? 0 : 1);
   r.metric("e_avail", e_avail).metric("e_floor", c.e_floor()).metric("e_ref", e_avail + c.e_floor());
   c.run(end, dt_max_auto, rec, r);
+  if (o.no_grain) return;
   const auto& gs = c.solver.grains().storage();
   const auto& v = gs.template get<demps::dem::field::Velocity>();
   const auto& x = gs.template get<demps::dem::field::Position>();

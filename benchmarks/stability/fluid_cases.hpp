@@ -59,30 +59,39 @@ void run_fluid_loop(const Fluid& fluid, double end_time, double dt_max_auto, Ste
   double ratio_sum = 0, ratio_min = 1e300, ratio_max = 0, umax = 0;
   std::array<long, 4> limits{};
   long n = 0;
-  while (double(fluid.time()) < end_time * (1 - 1e-12)) {
-    const double auto_dt = automatic_dt(fluid, dt_max_auto);
-    const double dt = double(step());
-    ++n;
-    check(double(fluid.time()));
-    const auto [kf, kg, e] = energy();
-    rec.add(double(fluid.time()), kf, kg, e);
-    const double ratio = dt / auto_dt;
-    ratio_sum += ratio;
-    ratio_min = std::min(ratio_min, ratio);
-    ratio_max = std::max(ratio_max, ratio);
-    ++limits[std::size_t(fluid.last_limit())];
-    umax = std::max(umax, fluid_energy(fluid).umax);
+  auto record = [&] {  // also when the run stops: the numbers up to the failure
+    r.metric("steps", double(n)).metric("t_end", double(fluid.time())).metric("u_max", umax);
+    if (n > 0) {
+      r.metric("dt_ratio_mean", ratio_sum / double(n)).metric("dt_ratio_min", ratio_min).metric("dt_ratio_max", ratio_max);
+      r.metric("limit_user", double(limits[0]) / double(n)).metric("limit_courant", double(limits[1]) / double(n));
+      r.metric("limit_viscous", double(limits[2]) / double(n)).metric("limit_force", double(limits[3]) / double(n));
+      r.metric("dt_last", double(fluid.last_dt()));
+    }
+    r.metric("ppe_failures", double(fluid.ppe_stats().failures)).metric("ppe_iterations_max", fluid.ppe_stats().iterations_max);
+    r.metric("ppe_iterations_last", double(fluid.last_ppe().iterations));
+  };
+  try {
+    while (double(fluid.time()) < end_time * (1 - 1e-12)) {
+      const double auto_dt = automatic_dt(fluid, dt_max_auto);
+      const double dt = double(step());
+      ++n;
+      check(double(fluid.time()));
+      const auto [kf, kg, e] = energy();
+      rec.add(double(fluid.time()), kf, kg, e);
+      const double ratio = dt / auto_dt;
+      ratio_sum += ratio;
+      ratio_min = std::min(ratio_min, ratio);
+      ratio_max = std::max(ratio_max, ratio);
+      ++limits[std::size_t(fluid.last_limit())];
+      umax = std::max(umax, fluid_energy(fluid).umax);
+    }
+  } catch (...) {
+    record();
+    throw;
   }
-  r.metric("steps", double(n)).metric("t_end", double(fluid.time())).metric("u_max", umax);
-  if (n > 0) {
-    r.metric("dt_ratio_mean", ratio_sum / double(n)).metric("dt_ratio_min", ratio_min).metric("dt_ratio_max", ratio_max);
-    r.metric("limit_user", double(limits[0]) / double(n)).metric("limit_courant", double(limits[1]) / double(n));
-    r.metric("limit_viscous", double(limits[2]) / double(n)).metric("limit_force", double(limits[3]) / double(n));
-  }
-  r.metric("ppe_failures", double(fluid.ppe_stats().failures)).metric("ppe_iterations_max", fluid.ppe_stats().iterations_max);
+  record();
 }
 
-/// An open tank [0, size] (walls to size[D-1]) with the wall and dummy layers of the fluid's kernel and a headroom.
 template <class Fluid>
 demps::scene::TankSpec<Fluid::dim, double> tank_spec(const demps::Vec<Fluid::dim, double>& size, double headroom,
                                                      const typename Fluid::Params& p) {
@@ -162,6 +171,7 @@ void fluid_pair(const Options& o, Result& r, EnergyRecord& rec) {
   const auto e0 = fluid_energy(fluid);
   r.metric("e_avail", 0).metric("e_ref", 1e-3 * e0.mass * gravity * H);
   r.metric("fluid_particles", double(fluid.count(demps::mps::ParticleKind::Fluid)));
+  pair_separation();  // at the start, so that a run stopping in its first step still reports it
   auto record_pair = [&] {
     if (id_b < 0) return;
     r.metric("pair_separation_end", sep_now).metric("pair_separation_min", sep_min);

@@ -18,7 +18,9 @@ struct Options {
   double sep = 1e-3;          ///< fluid-pair: separation of the extra particle / l0 (0 = coincident)
   bool coincident = false;    ///< overlap: one more grain exactly at the centre of another
   bool no_pair = false;       ///< fluid-pair: the control run without the extra particle
+  bool no_grain = false;      ///< density: the same tank and time step without the grain (control)
   int grains = 256;           ///< dem-stiffness: number of grains
+  std::string self_test;      ///< harness check: nan | segv | hang (tests the driver and the script, not the library)
   int dim = 3;                ///< density, drop: spatial dimension (the DEM cases are 3D, the fluid-only ones 2D)
 };
 

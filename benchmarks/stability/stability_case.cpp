@@ -22,14 +22,39 @@
 #include <demps/io/cli.hpp>
 #include <demps/io/run_main.hpp>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
+#include <limits>
+#include <thread>
 
 using namespace stability;
 
 namespace {
 
+/// Checks of the harness itself (scripts/stability_table.sh must report them as SILENT GARBAGE, CRASH, HANG).
+void self_test(const Options& o, Result& r, EnergyRecord& rec) {
+  if (o.self_test == "segv") std::raise(SIGSEGV);
+  if (o.self_test == "hang")
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+  // nan: a small DEM scene; one grain's velocity is overwritten with NaN between two steps, where only the
+  // driver's own check can see it
+  DemGrains g(demps::Box<3, double>(V3::Zero(), V3(0.1, 0.1, 0.1)), {}, dem_law(1e4));
+  g.add_plane(demps::dem::Plane<3, double>(V3::Zero(), V3::UnitZ()));
+  g.add(V3(0.05, 0.05, 0.01), 0.00175, 1540.0);
+  g.setup();
+  r.metric("e_ref", dem_energy(g));
+  for (int k = 0; k < 20; ++k) {
+    g.step();
+    if (k == 10) g.storage().get<demps::dem::field::Velocity>()[0][2] = std::numeric_limits<double>::quiet_NaN();
+    require_finite_grains(g, g.time());
+    rec.add(g.time(), 0, double(g.kinetic_energy()), dem_energy(g));
+  }
+}
+
 void run_case(const Options& o, Result& r, EnergyRecord& rec) {
-  if (o.kind == "dem-stiffness") case_dem_stiffness(o, r, rec);
+  if (!o.self_test.empty()) self_test(o, r, rec);
+  else if (o.kind == "dem-stiffness") case_dem_stiffness(o, r, rec);
   else if (o.kind == "overlap") case_overlap(o, r, rec);
   else if (o.kind == "density") case_density(o, r, rec);
   else if (o.kind == "dam-break") case_dam_break(o, r, rec);
@@ -70,8 +95,11 @@ int run(int argc, char** argv) {
   cli.add("--sep", o.sep, "fluid-pair: separation / l0").at_least(0.0).at_most(1.0);
   cli.add("--coincident", o.coincident, "overlap: one more grain exactly at another's centre");
   cli.add("--no-pair", o.no_pair, "fluid-pair: control run without the extra particle");
+  cli.add("--no-grain", o.no_grain, "density: control run without the grain");
   cli.add("--grains", o.grains, "dem-stiffness: number of grains").range(2, 100000);
   cli.add("--dim", o.dim, "density, drop: spatial dimension").range(2, 3);
+  cli.add("--self-test", o.self_test, "harness check instead of a case: nan (a NaN the library never sees), segv, hang")
+      .one_of({"", "nan", "segv", "hang"});
   if (cli.parse(argc, argv) == demps::io::ParseResult::help) return 0;
   if (o.end_time == 0 && (o.kind == "dem-stiffness" || o.kind == "overlap")) o.end_time = o.kind == "overlap" ? 0.1 : 0.02;
   std::filesystem::create_directories(o.out);
