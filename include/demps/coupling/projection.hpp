@@ -34,7 +34,8 @@ struct OverlapList {
 
 /// Builds the overlap list of the fluid particles at xf (only those with take[i] != 0) with the grains at
 /// xg of radii rg. l0 is the fluid spacing (particle volume l0^D). OpenMP over fluid particles, rows in a
-/// fixed order: the result does not depend on the thread count.
+/// fixed order: the result does not depend on the thread count. Positions must be wrapped into the box to
+/// within half a period on periodic axes (as the solvers keep them): see Box::nearest_image.
 template <int D, Scalar T>
 void build_overlaps(const Box<D, T>& box, std::span<const Vec<D, T>> xf, std::span<const std::uint8_t> take,
                     std::span<const Vec<D, T>> xg, std::span<const T> rg, T l0, bool conserve_volume,
@@ -62,7 +63,7 @@ void build_overlaps(const Box<D, T>& box, std::span<const Vec<D, T>> xf, std::sp
   const auto n = static_cast<std::ptrdiff_t>(nf);
   auto visit = [&](std::size_t i, auto&& emit) {
     bins.for_each_candidate(xf[i], [&](std::size_t s) {
-      const T d = box.minimum_image(VecT(xg[s] - xf[i])).norm();
+      const T d = box.nearest_image(VecT(xg[s] - xf[i])).norm();
       if (d < rg[s] + rf) emit(s, lens_volume<D, T>(rg[s], rf, d));
     });
   };

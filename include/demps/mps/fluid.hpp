@@ -427,7 +427,7 @@ private:
     const T half_skin = T(0.5) * params_.skin_over_l0 * params_.l0;
     const T lim2 = half_skin * half_skin;
     for (std::size_t i = 0; i < x.size(); ++i)
-      if (box_.minimum_image(x[i] - x_built_[i]).squaredNorm() > lim2) return true;
+      if (box_.nearest_image(x[i] - x_built_[i]).squaredNorm() > lim2) return true;
     return false;
   }
 
