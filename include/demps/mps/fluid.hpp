@@ -275,10 +275,8 @@ public:
 
     {
       ScopedTimer t(timings_.prediction);
-      if constexpr (Compensation::active) {  // ECS needs the state at the start of the step
-        number_density(kernel_, view(), std::span<T>(n_k_));
-        number_density_rate(kernel_, view(), std::span<const VecT>(u), std::span<T>(rate_k_));
-      }
+      if constexpr (Compensation::active)  // ECS needs the state at the start of the step
+        number_density_and_rate(kernel_, view(), std::span<const VecT>(u), std::span<T>(n_k_), std::span<T>(rate_k_));
       // Prediction: viscosity through the chosen Laplacian (no-slip: fixed particles have u = 0), gravity.
       const T re = kernel_.radius();
       const auto v = view();
@@ -315,9 +313,11 @@ public:
     {
       ScopedTimer t(timings_.ppe_assembly);
       const auto v = view();
-      number_density(kernel_, v, std::span<T>(n));
+      // n and (Dn/Dt)* at r* (dummy rows are never read: not computed, 0)
       if constexpr (Source::needs_rate)
-        number_density_rate(kernel_, v, std::span<const VecT>(u_star_), std::span<T>(rate_star_));
+        number_density_and_rate(kernel_, v, std::span<const VecT>(u_star_), std::span<T>(n), std::span<T>(rate_star_));
+      else
+        number_density_pressure_rows(kernel_, v, std::span<T>(n));
       auto& surface = particles_.template get<field::Surface>();
       detect_free_surface(kernel_, v, std::span<const T>(n), ref_.n0, surface_, std::span<std::uint8_t>(surface));
 #if defined(_OPENMP)

@@ -40,4 +40,49 @@ void number_density_rate(const K& k, const PairView<D, T>& v, std::span<const Ve
   }
 }
 
+/// Both in one pass over the pairs, for the particles that carry pressure (fluid and wall; a dummy
+/// particle's own n and rate are never read: they get 0). What the fluid step uses: half the pair
+/// traversals of two separate calls, none for dummy rows. Bit-identical to number_density and
+/// number_density_rate on the rows it computes.
+template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
+void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<const Vec<D, T>> u, std::span<T> n,
+                             std::span<T> rate) {
+  const auto N = static_cast<std::ptrdiff_t>(v.size());
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
+    const auto i = std::size_t(ii);
+    if (v.kind_of(i) == ParticleKind::Dummy) {
+      n[i] = T(0);
+      rate[i] = T(0);
+      continue;
+    }
+    const Vec<D, T> ui = u[i];
+    T s = 0, q = 0;
+    v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+      s += k.w(r);
+      q += k.dw(r) / r * d.dot(u[j] - ui);
+    });
+    n[i] = s;
+    rate[i] = q;
+  }
+}
+
+/// number_density for the particles that carry pressure only (dummies get 0).
+template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
+void number_density_pressure_rows(const K& k, const PairView<D, T>& v, std::span<T> n) {
+  const auto N = static_cast<std::ptrdiff_t>(v.size());
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+  for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
+    const auto i = std::size_t(ii);
+    T s = 0;
+    if (v.kind_of(i) != ParticleKind::Dummy)
+      v.for_each_neighbor(i, k.radius(), [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
+    n[i] = s;
+  }
+}
+
 }  // namespace demps::mps
