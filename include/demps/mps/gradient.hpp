@@ -164,9 +164,21 @@ public:
   void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t> surface,
                 std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      const Vec<D, T> g = scale_ * detail::pressure_pair_sum(k, v, p, i, detail::local_min_pressure(k, v, p, i));
-      if (!inner(k, v, surface, i)) return g;
-      return Vec<D, T>(CorrectedGradient<D, T>::correction(detail::gc_moment(k, v, i, scale_)) * g);
+      // one pass for what does not depend on the reference pressure (the local minimum, the surface test,
+      // the moment matrix: the same sums, in the same order, as local_min_pressure, inner and gc_moment),
+      // a second for the pressure sum that does
+      T pmin = p[i];
+      bool in = !surface[i];
+      Mat<D, T> M = Mat<D, T>::Zero();
+      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+        if (!detail::carries_pressure(v.kind_of(j))) return;
+        pmin = std::min(pmin, p[j]);
+        in = in && !surface[j];
+        M.noalias() += k.w(r) / (r * r) * d * d.transpose();
+      });
+      const Vec<D, T> g = scale_ * detail::pressure_pair_sum(k, v, p, i, pmin);
+      if (!in) return g;
+      return Vec<D, T>(CorrectedGradient<D, T>::correction(Mat<D, T>(scale_ * M)) * g);
     });
   }
 
