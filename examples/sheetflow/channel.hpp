@@ -50,9 +50,11 @@ inline std::vector<V> rough_layer(const ChannelSize& c, std::mt19937_64& rng) {
 /// normal to the floor (the channel is tilted only afterwards), DEM only.
 /// lattice: start from a jittered simple cubic packing (spacing 1.02 d) instead of a dilute random pour:
 /// it settles in a few thousand steps (for throughput runs at large scale), at the price of some order.
+/// pour_friction: the grains' friction coefficient during the pour (a lower one packs denser; the run then
+/// uses the law's own friction).
 template <class LawParams>
 Bed pour_bed(const ChannelSize& c, double rho_s, double rho_l, const LawParams& law, std::uint64_t seed,
-             double settle_time, bool lattice = false) {
+             double settle_time, bool lattice, double pour_friction) {
   using G = demps::dem::Grains<3, double, demps::dem::LinearSpringDashpot<demps::dem::ConstantFriction>,
                                demps::dem::LockedRotation>;
   std::mt19937_64 rng(seed);
@@ -67,7 +69,7 @@ Bed pour_bed(const ChannelSize& c, double rho_s, double rho_l, const LawParams& 
   typename G::LawParameters lp;
   lp.stiffness = law.stiffness;
   lp.restitution = law.restitution;
-  lp.friction.mu = law.friction.mu_deposit;
+  lp.friction.mu = pour_friction;
   G g(box, p, lp);
   g.add_plane(demps::dem::Plane<3, double>(V::Zero(), V::UnitZ()));
   g.add_plane(demps::dem::Plane<3, double>(V::Zero(), V::UnitY()));

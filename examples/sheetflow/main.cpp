@@ -28,7 +28,7 @@ struct Options {
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
   double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
-  double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328;
+  double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328, mu_pour = 0.1;
   double band_d = 3, vtk_every = 0.05;
   int threads = 0;
   std::uint64_t seed = 2024;
@@ -90,7 +90,8 @@ void run(const Options& o) {
     });
   } else {
     std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
-    bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time, o.lattice_bed);
+    bed = sheetflow::pour_bed(c, o.s * rho_l, rho_l, lp, o.seed, o.settle_time, o.lattice_bed,
+                              o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit);
   }
   // the paper's friction band: tan 21 deg at and below the deposit, tan 14 deg from the bed surface up
   lp.friction.height_deposit = bed.top - o.band_d * o.d;
@@ -275,7 +276,8 @@ void run(const Options& o) {
   sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
       .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("restitution", o.restitution)
-      .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("paper_scale", o.paper_scale)
+      .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet)
+      .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
   std::printf("sheetflow: u_grain %.4f m/s (steady: %s, change %.3g), bed concentration %.3f; projected paper-scale "
               "30 s run on this machine: %.1f h\n",
@@ -303,6 +305,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
   cli.add("--restitution", o.restitution, "grain restitution coefficient").greater_than(0.0).at_most(1.0);
   cli.add("--mu-deposit", o.mu_deposit, "friction in the deposit (tan 21 deg)").at_least(0.0).at_most(10.0);
+  cli.add("--pour-friction", o.mu_pour, "grain friction during the pour; lower packs denser (negative: --mu-deposit)").at_most(10.0);
   cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);
   cli.add("--friction-band", o.band_d, "depth of the friction interpolation band below the bed top [d]").greater_than(0.0).at_most(100.0);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
