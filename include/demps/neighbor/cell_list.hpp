@@ -49,7 +49,7 @@ public:
   /// Cells per axis used by the last sort_order or build (before any: those for positions inside the box).
   const std::array<Index, D>& cells_per_axis() const noexcept { return grid_.n; }
 
-  /// Whether builds may use AVX2 packs when the CPU has them and the code was compiled for the x86-64
+  /// Whether builds may use AVX2 packs when the CPU has them and GCC compiled the code for the x86-64
   /// baseline (default true). false forces the baseline kernel: for tests and side-by-side timings; the
   /// lists are the same either way.
   void use_wide_simd(bool on) noexcept { wide_simd_ = on; }

@@ -140,7 +140,11 @@ struct Pack<float> {
 // Run-time dispatch to AVX2 when the translation unit is built for the x86-64 baseline (no -mavx) and the
 // CPU has AVX2: the kernel is compiled a second time for AVX2 (target attribute) and chosen per build.
 // Nothing here changes which pairs are found (the band re-check is exact either way).
-#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(__AVX__) && defined(__SSE2__)
+// GCC only: Clang refuses (an error, not -Wpsabi) the __m256 arguments of the always-inline kernel
+// instantiated for these packs, because the kernel itself is not a target("avx2") function before
+// inlining; under Clang the baseline packs above are used.
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX__) && \
+    defined(__SSE2__)
 #define DEMPS_NEIGHBOR_AVX2_DISPATCH 1
 
 template <class F>
