@@ -41,8 +41,10 @@ template <Scalar T>
 T disc_slab_area(T R, T zc, T za, T zb) noexcept {
   const T a = std::clamp(za - zc, -R, R), b = std::clamp(zb - zc, -R, R);
   if (!(b > a)) return T(0);
+  // R^2 - s^2 as (R - s)(R + s): exactly 0 at s = +-R. The difference of squares is not, once a compiler
+  // contracts it into fma(R, R, -s*s) (Clang folds it so: a whole disc came out 1.4e-9 too large).
   const auto F = [R](T s) {
-    return s * std::sqrt(std::max(T(0), R * R - s * s)) + R * R * std::asin(std::clamp(s / R, T(-1), T(1)));
+    return s * std::sqrt(std::max(T(0), (R - s) * (R + s))) + R * R * std::asin(std::clamp(s / R, T(-1), T(1)));
   };
   return F(b) - F(a);
 }
