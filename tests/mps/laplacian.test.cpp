@@ -40,7 +40,8 @@ double quad_lap(const Vec<D, double>&) {
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("standard and HL Laplacians are exact for quadratics on the reference lattice",
-                       "[mps][laplacian]", ((int D, double RE), D, RE), (2, 2.1), (2, 3.1), (3, 2.1), (3, 3.1)) {
+                       "[mps][laplacian]", ((int D, int RE10), D, RE10), (2, 21), (2, 31), (3, 21), (3, 31)) {
+  const double RE = RE10 / 10.0;  // re / l0 (integer tenths: Clang 14 has no floating-point template arguments)
   const double l0 = 0.01;
   const int n = D == 2 ? 20 : 12;
   const auto L = test::make_lattice<D, double>(n, l0, 0.0, RE * l0);

@@ -12,7 +12,8 @@
 using namespace demps;
 
 TEMPLATE_TEST_CASE_SIG("HS source is the exact divergence of a linear velocity field on the lattice",
-                       "[mps][source]", ((int D, double RE), D, RE), (2, 2.1), (2, 3.1), (3, 2.1), (3, 3.1)) {
+                       "[mps][source]", ((int D, int RE10), D, RE10), (2, 21), (2, 31), (3, 21), (3, 31)) {
+  const double RE = RE10 / 10.0;  // re / l0 (integer tenths: Clang 14 has no floating-point template arguments)
   const double l0 = 0.01;
   const auto L = test::make_lattice<D, double>(D == 2 ? 16 : 12, l0, 0.0, RE * l0);
   REQUIRE(!L.interior.empty());

@@ -24,7 +24,7 @@ struct WrongDimension {
 };
 struct IntegerScalar {
   using scalar = int;
-  static constexpr int dim = 3;
+  [[maybe_unused]] static constexpr int dim = 3;
   int radius() const { return 1; }
   int w(int) const { return 0; }
   int dw(int) const { return 0; }

@@ -25,23 +25,23 @@ struct NoName {
 };
 struct WrongStats {
   using scalar = double;
-  static constexpr std::string_view name = "wrong";
+  [[maybe_unused]] static constexpr std::string_view name = "wrong";
   void compute(const PpeMatrix<double>&) {}
   PpeStats<float> solve(const PpeVector<double>&, PpeVector<double>&, PpeSolveParams<double>) { return {}; }
 };
 struct NoCompute {
   using scalar = double;
-  static constexpr std::string_view name = "no compute";
+  [[maybe_unused]] static constexpr std::string_view name = "no compute";
   PpeStats<double> solve(const PpeVector<double>&, PpeVector<double>&, PpeSolveParams<double>) { return {}; }
 };
 struct IntegerScalar {
   using scalar = int;
-  static constexpr std::string_view name = "int";
+  [[maybe_unused]] static constexpr std::string_view name = "int";
   void compute(const Eigen::SparseMatrix<int, Eigen::RowMajor, demps::Index>&) {}
 };
 struct ConstSolution {  // cannot write the solution back
   using scalar = double;
-  static constexpr std::string_view name = "const x";
+  [[maybe_unused]] static constexpr std::string_view name = "const x";
   void compute(const PpeMatrix<double>&) {}
   PpeStats<double> solve(const PpeVector<double>&, PpeVector<double>&&, PpeSolveParams<double>) { return {}; }
 };
@@ -53,7 +53,7 @@ static_assert(!PpeSolver<ConstSolution>);
 static_assert(!PpeSolver<double>);
 
 struct NotAPreconditioner {
-  static constexpr std::string_view name = "none";
+  [[maybe_unused]] static constexpr std::string_view name = "none";
 };
 static_assert(!EigenPreconditioner<NotAPreconditioner> && !EigenPreconditioner<int>);
 template <class P>
