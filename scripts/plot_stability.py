@@ -13,7 +13,6 @@ import csv
 import json
 import math
 import os
-import subprocess
 import sys
 import time
 
@@ -95,7 +94,9 @@ def gather(runs):
         elif not res:
             outcome, diag = "NO RESULT", f"exit 0 without result.json: {log_tail}"
         res.update({"name": name, "outcome": outcome, "diagnostic": diag, "rc": rc, "how": how,
-                    "process_wall_s": float(ex.get("wall", "nan")), "flags": ex.get("flags", "")})
+                    "process_wall_s": float(ex.get("wall", "nan")), "flags": ex.get("flags", ""),
+                    "commit": ex.get("commit", "?"), "dirty": ex.get("dirty", "?"),
+                    "date": ex.get("date") or time.strftime("%Y-%m-%d %H:%M", time.localtime(os.path.getmtime(d)))})
         res["energy"] = read_energy(os.path.join(d, "energy.csv"))
         results.append(res)
     return results
@@ -178,7 +179,8 @@ def outcome_cell(r):
 
 def write_csv(results, path):
     fixed = ["name", "group", "dim", "outcome", "diagnostic", "rc", "how", "process_wall_s", "ke_max_over_ref",
-             "gain_over_ref", "ke_end_over_max", "end_change_over_ref", "e_ref", "steps", "t_end", "flags"]
+             "gain_over_ref", "ke_end_over_max", "end_change_over_ref", "e_ref", "steps", "t_end", "flags", "commit",
+             "dirty", "date"]
     extra = sorted({k for r in results for k in r if k not in fixed and k != "energy"})
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
@@ -187,21 +189,19 @@ def write_csv(results, path):
             w.writerow([r.get(k, "") for k in fixed + extra])
 
 
-def provenance(root):
-    def git(*args):
-        try:
-            return subprocess.run(["git", "-C", root, *args], capture_output=True, text=True, check=True).stdout.strip()
-        except (OSError, subprocess.CalledProcessError):
-            return "?"
-    head = git("rev-parse", "--short", "HEAD")
-    dirty = git("status", "--porcelain", "--", "include", "benchmarks/stability")
-    note = f"; uncommitted changes in include/ or benchmarks/stability/ at run time: {len(dirty.splitlines())} files" \
-        if dirty and dirty != "?" else "; include/ and benchmarks/stability/ clean"
-    return f"Generated {time.strftime('%Y-%m-%d %H:%M')} at commit {head}{note}; one thread per case."
+def provenance(results):
+    """When the rows were run and what the driver was built from (each case's exit.txt)."""
+    commits = sorted({f"{r.get('commit', '?')}" for r in results})
+    dirty = sorted({int(r.get("dirty", "0") or 0) for r in results})
+    dates = sorted(r.get("date", "?") for r in results)
+    note = "clean include/ and benchmarks/stability/" if dirty == [0] else \
+        f"with {'/'.join(map(str, dirty))} uncommitted files in include/ or benchmarks/stability/ (others' work in progress)"
+    return (f"Rows run {dates[0]} ... {dates[-1]}, driver built at commit {', '.join(commits)} {note}; "
+            "one thread per case.")
 
 
-def markdown(results, build, root):
-    out = [BEGIN, "", provenance(root), ""]
+def markdown(results, build):
+    out = [BEGIN, "", provenance(results), ""]
     counts = {}
     cases = [r for r in results if not r["name"].startswith("selftest-")]
     for r in cases:
@@ -288,7 +288,7 @@ def main():
     os.makedirs(docs, exist_ok=True)
     results = gather(runs)
     write_csv(results, os.path.join(docs, "results.csv"))
-    update_md(md, markdown(results, build, root))
+    update_md(md, markdown(results, build))
     plot(results, docs)
     for r in results:
         print(f"{r['name']:30s} {r['outcome']:15s} {r['diagnostic'][:110]}")

@@ -27,6 +27,9 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 cmake --build "$build" --target stability_case -j 2 || exit 1
 bin="$build/benchmarks/stability/stability_case"
+# what the driver was built from (the working tree is shared: others may have uncommitted library edits)
+commit=$(git -C "$here" rev-parse --short HEAD 2>/dev/null || echo '?')
+dirty=$(git -C "$here" status --porcelain -- include benchmarks/stability 2>/dev/null | wc -l)
 
 # name | flags [| timeout in s]. Dimensions: DEM cases 3D, fluid-only cases 2D, coupled cases 3D unless --dim 2.
 cases=(
@@ -96,7 +99,8 @@ for entry in "${cases[@]}"; do
   if [ "$rc" -eq 124 ] || { [ "$rc" -eq 137 ] && awk "BEGIN { exit !($wall >= $case_timeout) }"; }; then how="timeout"
   elif [ "$rc" -gt 128 ]; then how="signal $((rc - 128)) ($(kill -l $((rc - 128)) 2>/dev/null || echo '?'))"
   fi
-  printf 'rc=%s\nhow=%s\nwall=%s\nflags=%s\n' "$rc" "$how" "$wall" "$flags" > "$dir/exit.txt"
+  printf 'rc=%s\nhow=%s\nwall=%s\nflags=%s\ncommit=%s\ndirty=%s\ndate=%s\n' "$rc" "$how" "$wall" "$flags" \
+    "$commit" "$dirty" "$(date '+%Y-%m-%d %H:%M')" > "$dir/exit.txt"
   printf '%-30s rc=%-3s %6.1fs  %s\n' "$name" "$rc" "$wall" "$(tail -n 1 "$dir/log.txt" | cut -c1-150)"
 done
 
