@@ -17,7 +17,7 @@ struct TimeStepLimits {
   T courant;            ///< alpha_dt
   T viscous = T(0.125); ///< c_visc in dt <= c_visc rho l0^2 / mu (explicit diffusion limit 1/(2D) rounded down)
   T dt_max;             ///< user maximum
-  T force = T(0.25);    ///< c_force in dt <= c_force sqrt(l0 / |a|)
+  T force = T(0.15);    ///< c_force in dt <= c_force sqrt(l0 / |a|)
 };
 
 /// Which limit set dt.
