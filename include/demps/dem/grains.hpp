@@ -345,16 +345,32 @@ private:
       search_cutoff_ = cutoff;
     }
     // re-sort by cell now and then: neighbours close in memory (the history follows by id)
-    if (p_.sort_every > 0 && rebuilds_ % p_.sort_every == 0 && s_.size() > 1) {
-      if (auto perm = detail::sort_order(*search_, std::span<const VecT>(x)); !perm.empty()) s_.permute(perm);
-    }
-    std::swap(list_, old_list_);
-    search_->build(std::span<const VecT>(s_.template get<field::Position>()), neighbor::HalfList{}, list_);
+    with_step_context([&] {
+      if (p_.sort_every > 0 && rebuilds_ % p_.sort_every == 0 && s_.size() > 1) {
+        if (auto perm = detail::sort_order(*search_, std::span<const VecT>(x)); !perm.empty()) s_.permute(perm);
+      }
+      std::swap(list_, old_list_);
+      search_->build(std::span<const VecT>(s_.template get<field::Position>()), neighbor::HalfList{}, list_);
+    });
     const auto& ids = s_.template get<field::Id>();
     hist_.remap(old_list_, ids_at_build_, list_, ids, planes_.size());
     ids_at_build_.assign(ids.begin(), ids.end());
     x_at_build_.assign(x.begin(), x.end());
     ++rebuilds_;
+  }
+
+  /// The neighbour search reports a bad position by index without knowing the step; add step, time and id.
+  template <class F>
+  void with_step_context(F&& f) {
+    try {
+      f();
+    } catch (const NumericalFailure& e) {
+      if (e.step() >= 0) throw;
+      const auto& id = s_.template get<field::Id>();
+      const long i = e.particle();
+      const long pid = (i >= 0 && std::size_t(i) < id.size()) ? long(id[std::size_t(i)]) : i;
+      throw NumericalFailure(e.quantity(), steps_, time_, pid);
+    }
   }
 
   // ------------------------------------------------------- initial overlaps

@@ -151,6 +151,7 @@ public:
   void initialize() {
     check_scene(true);
     sort_and_build();
+    check_separations();
     number_density(kernel_, view(), std::span<T>(particles_.template get<field::NumberDensity>()));
     initialized_ = true;
   }
@@ -225,7 +226,29 @@ public:
     if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // no setup carried over
   }
 
+  /// Two particles closer than this (x l0) at the start are refused: a coincident pair is invisible to the
+  /// kernel (no direction) and doubles the local mass; a near-coincident one is kicked apart by DS at
+  /// ~0.8 l0 per step (docs/results/stability.md).
+  static constexpr double min_initial_separation = 0.05;
+
 private:
+  void check_separations() const {
+    const auto& x = particles_.template get<demps::field::Position>();
+    const auto& id = particles_.template get<demps::field::Id>();
+    const T lim = T(min_initial_separation) * params_.l0, lim2 = lim * lim;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      for (const Index jj : list_.of(Index(i))) {
+        const auto j = std::size_t(jj);
+        if (j <= i) continue;
+        const T r2 = box_.nearest_image(VecT(x[j] - x[i])).squaredNorm();
+        if (r2 < lim2)
+          throw InvalidParameter(fmt::format("initial spacing of particles id {} and id {}", id[i], id[j]),
+                                 fmt::format("{:.3g} l0", double(std::sqrt(r2) / params_.l0)),
+                                 fmt::format(">= {} l0 (no two particles may start on top of each other)",
+                                             min_initial_separation));
+      }
+  }
+
   /// Positions inside the domain (wrapped on periodic axes when wrap is set), finite velocities, positive
   /// densities.
   void check_scene(bool wrap) {

@@ -23,7 +23,8 @@ struct PairView {
 
   /// Calls f(j, r_ij, |r_ij|) for every neighbour j of i with 0 < |r_ij| < re, where r_ij = r_j - r_i
   /// under the minimum image (the paper's convention, text after eq. 13). Coincident pairs (r = 0) are
-  /// skipped: no kernel direction exists for them (the run's health check reports them).
+  /// skipped: no kernel direction exists for them (Fluid::initialize refuses pairs closer than
+  /// Fluid::min_initial_separation; DS keeps pairs apart during the run, nothing reports one that forms).
   template <class F>
   void for_each_neighbor(std::size_t i, T re, F&& f) const {
     const Vec<D, T> xi = x[i];
