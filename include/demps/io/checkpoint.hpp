@@ -97,8 +97,8 @@ inline ArchiveReader open_checkpoint(const std::filesystem::path& path) {
   {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw fail("cannot open the file");
-    std::array<std::byte, 1 << 16> chunk;
-    std::size_t n;
+    std::array<std::byte, 1 << 16> chunk{};
+    std::size_t n = 0;
     while ((n = std::fread(chunk.data(), 1, chunk.size(), f)) > 0) bytes.insert(bytes.end(), chunk.begin(), chunk.begin() + long(n));
     std::fclose(f);
   }

@@ -260,7 +260,8 @@ public:
     return parse(args, help_stream);
   }
   ParseResult parse(int argc, char** argv, std::FILE* help_stream = stdout) {
-    return parse(argc, const_cast<const char* const*>(argv), help_stream);
+    const char* const* args = argv;
+    return parse(argc, args, help_stream);
   }
 
   ParseResult parse(const std::vector<std::string_view>& args, std::FILE* help_stream = stdout) {
@@ -312,7 +313,7 @@ public:
     for (const auto& f : flags_) {
       const std::string left = f->metavar().empty() ? f->name() : fmt::format("{} {}", f->name(), f->metavar());
       fmt::format_to(out, "  {:<{}}  {}", left, width, f->help());
-      fmt::format_to(out, " (default {}; {}{})\n", f->default_text(), f->allowed(), f->repeatable() ? "" : "");
+      fmt::format_to(out, " (default {}; {}{})\n", f->default_text(), f->allowed(), f->repeatable() ? ", repeatable" : "");
     }
     fmt::format_to(out, "  {:<{}}  print this help and exit\n", "-h, --help", width);
     return s;

@@ -128,7 +128,7 @@ public:
 
   /// In append mode, rows whose first column is greater than keep_up_to are cut first: a run restarted
   /// from a checkpoint at time t passes t, so the rows the stopped run wrote after its checkpoint go.
-  CsvAppender(std::filesystem::path path, std::vector<std::string> header, Mode mode = Mode::truncate,
+  CsvAppender(std::filesystem::path path, const std::vector<std::string>& header, Mode mode = Mode::truncate,
               double keep_up_to = std::numeric_limits<double>::infinity())
       : path_(std::move(path)), columns_(header.size()) {
     detail::check_header(header);

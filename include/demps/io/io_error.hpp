@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace demps::io {
 
@@ -23,7 +24,8 @@ private:
 
 namespace detail {
 /// errno as text, captured right after the failing call.
-inline std::string errno_text(int err) { return err != 0 ? std::string(std::strerror(err)) : "unknown error"; }
+/// (std::error_code::message rather than strerror, which is not thread-safe.)
+inline std::string errno_text(int err) { return err != 0 ? std::error_code(err, std::generic_category()).message() : "unknown error"; }
 }  // namespace detail
 
 }  // namespace demps::io

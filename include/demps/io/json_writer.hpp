@@ -22,7 +22,7 @@ namespace detail {
 inline std::size_t utf8_sequence_length(std::string_view s, std::size_t i) noexcept {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char c = byte(i);
-  std::size_t len;
+  std::size_t len = 0;
   unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
   if (c < 0x80) return 1;
   if (c >= 0xC2 && c <= 0xDF) len = 2;

@@ -47,7 +47,7 @@ public:
     if (!f) return;
     std::string text;
     char buf[4096];
-    std::size_t n;
+    std::size_t n = 0;
     while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
     std::fclose(f);
     const std::string key_t = "timestep=\"", key_f = "file=\"";

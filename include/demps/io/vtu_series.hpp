@@ -32,7 +32,7 @@ public:
   std::filesystem::path write(const VtuFrame<D, T>& frame, double t) {
     VtuFrame<D, T> stamped = frame;  // copies views only
     stamped.set_time(t);
-    const std::filesystem::path file = dir_ / fmt::format("{}_{:06d}.vtu", name_, pvd_.entries().size());
+    std::filesystem::path file = dir_ / fmt::format("{}_{:06d}.vtu", name_, pvd_.entries().size());
     stamped.write(file, durability_);
     pvd_.add(t, file);
     return file;

@@ -44,6 +44,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace demps::mps {
@@ -209,7 +210,13 @@ public:
     if (initialized && x_built.size() != particles.size())
       throw ArchiveError(fmt::format("{} positions at the last neighbour build for {} particles", x_built.size(),
                                      particles.size()));
-    particles_ = std::move(particles);
+    std::swap(particles_, particles);
+    try {
+      check_scene(false);  // saved positions are wrapped already (wrapping again could move them by round-off)
+    } catch (...) {
+      std::swap(particles_, particles);  // refused: the fluid keeps its state
+      throw;
+    }
     x_built_ = std::move(x_built);
     time_ = time;
     step_ = long(step);
@@ -218,7 +225,6 @@ public:
     ppe_run_ = run;
     forced_dt_ = T(0);
     initialized_ = false;
-    check_scene(false);  // saved positions are wrapped already (wrapping again could move them by round-off)
     if (initialized) {
       cells_.build(std::span<const VecT>(x_built_), neighbor::FullList{}, list_);
       initialized_ = true;
@@ -272,7 +278,6 @@ private:
   }
 
 public:
-
   /// Advances one step; returns its dt. Throws NumericalFailure when the state goes bad.
   /// external_acceleration (optional, e.g. from a coupling) is indexed by particle id, not by position in
   /// particles(): the step may re-sort the particles by cell before it uses it.
@@ -500,7 +505,7 @@ private:
                                            Solver::name, last_ppe_.iterations, double(last_ppe_.residual),
                                            double(params_.ppe.tolerance));
       if (params_.on_ppe_failure == PpeFailure::stop) throw NumericalFailure(what, step_ + 1, double(time_));
-      if (ppe_run_.failures <= 10) std::fprintf(stderr, "warning: %s at step %ld\n", what.c_str(), step_ + 1);
+      if (ppe_run_.failures <= 10) fmt::print(stderr, "warning: {} at step {}\n", what, step_ + 1);
     }
   }
 
