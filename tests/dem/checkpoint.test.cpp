@@ -43,13 +43,6 @@ struct Heap {
                      R * (0.9 + 0.1 * u(rng)), RHO);
   }
 };
-
-template <class S>
-std::vector<std::byte> state_of(const S& s) {
-  ArchiveWriter w;
-  s.save_state(w);
-  return w.bytes();
-}
 }  // namespace
 
 TEMPLATE_TEST_CASE("grains: a run restarted half-way ends in the same state, bit for bit", "[dem][checkpoint]",
@@ -62,7 +55,7 @@ TEMPLATE_TEST_CASE("grains: a run restarted half-way ends in the same state, bit
     Heap<G> a;
     a.grains.advance(0.1);
     REQUIRE(a.grains.contacts() > 50);  // a heap with history to carry
-    const auto mid = state_of(a.grains);
+    const auto mid = state_bytes(a.grains);
     const long rebuilds = a.grains.rebuilds();
     a.grains.advance(0.05);
     REQUIRE(a.grains.rebuilds() > rebuilds);  // the list (and history remap) is rebuilt after the restart point
@@ -76,7 +69,7 @@ TEMPLATE_TEST_CASE("grains: a run restarted half-way ends in the same state, bit
     CHECK(b.steps() == a.grains.steps());
     CHECK(b.collisions() == a.grains.collisions());
     CHECK(b.storage().template get<dem::field::Position>() == a.grains.storage().template get<dem::field::Position>());
-    CHECK(state_of(b) == state_of(a.grains));
+    CHECK(state_bytes(b) == state_bytes(a.grains));
   }
   parallel::set_threads(threads);
 }
@@ -87,7 +80,7 @@ TEST_CASE("grains: a checkpoint of another law or rotation policy is refused", "
   using C = Grains<3, double, HertzMindlin<>, FreeRotation>;
   Heap<A> a;
   a.grains.advance(0.001);
-  const auto saved = state_of(a.grains);
+  const auto saved = state_bytes(a.grains);
   B b(Heap<B>::box(), Heap<B>::params(), Heap<B>::law());
   ArchiveReader in(saved);
   CHECK_THROWS_WITH(b.load_state(in), Catch::Contains("is not this solver") && Catch::Contains("angular_velocity"));

@@ -26,13 +26,6 @@ struct Column {
     scene::build_fluid_block(s.lo, top, l0, [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
   }
 };
-
-template <class S>
-std::vector<std::byte> state_of(const S& s) {
-  ArchiveWriter w;
-  s.save_state(w);
-  return w.bytes();
-}
 }  // namespace
 
 TEMPLATE_TEST_CASE("fluid: a run restarted half-way ends in the same state, bit for bit", "[mps][checkpoint]",
@@ -44,7 +37,7 @@ TEMPLATE_TEST_CASE("fluid: a run restarted half-way ends in the same state, bit 
     const int half = Fluid::dim == 2 ? 40 : 10;
     Column<Fluid> a;
     for (int k = 0; k < half; ++k) a.fluid.step();
-    const auto mid = state_of(a.fluid);
+    const auto mid = state_bytes(a.fluid);
     for (int k = 0; k < half; ++k) a.fluid.step();
 
     // the restart starts from an empty fluid of the same type, box and parameters: the scene comes from the file
@@ -58,7 +51,7 @@ TEMPLATE_TEST_CASE("fluid: a run restarted half-way ends in the same state, bit 
     INFO(Fluid::variant() << ", " << nt << " thread(s)");
     CHECK(b.time() == a.fluid.time());
     CHECK(b.particles().template get<field::Position>() == a.fluid.particles().template get<field::Position>());
-    CHECK(state_of(b) == state_of(a.fluid));
+    CHECK(state_bytes(b) == state_bytes(a.fluid));
     // and the run moved: a restart that reproduced a fluid at rest would prove little
     const auto& u = a.fluid.particles().template get<field::Velocity>();
     double umax = 0;
@@ -72,7 +65,7 @@ TEST_CASE("fluid: a checkpoint of another variant, spacing or box is refused by 
   using Fluid = mps::EnhancedFluid<2, double>;
   Column<Fluid> a;
   a.fluid.step();
-  const auto saved = state_of(a.fluid);
+  const auto saved = state_bytes(a.fluid);
   {
     mps::HlHsEcsDsFluid<2, double> other(Column<Fluid>::spec().domain(), test::Tank<mps::HlHsEcsDsFluid<2, double>>::params(0.01, 9.81));
     ArchiveReader in(saved);

@@ -18,11 +18,6 @@ void drop_grains(Tank& c) {
   for (int k = 0; k < 6; ++k)
     c.solver.grains().add(Vec<2, double>(0.008 + 0.0045 * k, 0.03 + 0.002 * (k % 3)), 0.00175, 1540.0);
 }
-std::vector<std::byte> state_of(const Tank::Solver& s) {
-  ArchiveWriter w;
-  s.save_state(w);
-  return w.bytes();
-}
 }  // namespace
 
 TEST_CASE("coupled: restarted half-way from a checkpoint file, the run ends with the same bytes", "[solver][checkpoint]") {
@@ -74,7 +69,7 @@ TEST_CASE("coupled: two runs of the same scene are identical for a fixed thread 
       b.solver.step();
     }
     INFO(nt << " thread(s)");
-    CHECK(state_of(a.solver) == state_of(b.solver));
+    CHECK(state_bytes(a.solver) == state_bytes(b.solver));
   }
   parallel::set_threads(threads);
 }

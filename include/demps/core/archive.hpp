@@ -176,6 +176,14 @@ void expect_equal(ArchiveReader& in, const V& current, std::string_view what) {
   }
 }
 
+/// The bytes of a solver's state (what a checkpoint's payload holds): for comparing two states exactly.
+template <class S>
+std::vector<std::byte> state_bytes(const S& solver) {
+  ArchiveWriter w;
+  solver.save_state(w);
+  return std::move(w.bytes());
+}
+
 /// The first entry of a solver's state: its type signature. A checkpoint of another solver type (other
 /// dimension, scalar, policies or fields) is refused with both names.
 inline void check_signature(ArchiveReader& in, std::string_view expected) {

@@ -2,6 +2,7 @@
 // The two ways a demps run refuses to go on: bad input (before the first step) and a numerical failure
 // (during the run). Messages always name the parameter or quantity, its value and what was allowed.
 #include <cmath>
+#include <cstddef>
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
@@ -44,6 +45,21 @@ private:
   double time_;
   long particle_;
 };
+
+/// Runs f; a NumericalFailure thrown without a step (by a part that does not know it, e.g. the neighbour
+/// search, which reports a particle by its index) is rethrown with the step, the simulated time and the
+/// particle's id (ids[index]).
+template <class F, class Ids>
+void with_step_context(F&& f, long step, double time, const Ids& ids) {
+  try {
+    f();
+  } catch (const NumericalFailure& e) {
+    if (e.step() >= 0) throw;
+    const long i = e.particle();
+    const long pid = (i >= 0 && std::size_t(i) < ids.size()) ? long(ids[std::size_t(i)]) : i;
+    throw NumericalFailure(e.quantity(), step, time, pid);
+  }
+}
 
 namespace check {
 

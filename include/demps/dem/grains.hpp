@@ -362,15 +362,7 @@ private:
   /// The neighbour search reports a bad position by index without knowing the step; add step, time and id.
   template <class F>
   void with_step_context(F&& f) {
-    try {
-      f();
-    } catch (const NumericalFailure& e) {
-      if (e.step() >= 0) throw;
-      const auto& id = s_.template get<field::Id>();
-      const long i = e.particle();
-      const long pid = (i >= 0 && std::size_t(i) < id.size()) ? long(id[std::size_t(i)]) : i;
-      throw NumericalFailure(e.quantity(), steps_, time_, pid);
-    }
+    demps::with_step_context(f, steps_, time_, s_.template get<field::Id>());
   }
 
   // ------------------------------------------------------- initial overlaps

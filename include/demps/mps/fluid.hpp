@@ -439,15 +439,7 @@ private:
   /// The neighbour search reports a bad position without knowing the step; add it.
   template <class F>
   void with_step_context(F&& f) {
-    try {
-      f();
-    } catch (const NumericalFailure& e) {
-      if (e.step() >= 0) throw;
-      const auto& id = particles_.template get<demps::field::Id>();
-      const long i = e.particle();
-      const long pid = (i >= 0 && std::size_t(i) < id.size()) ? long(id[std::size_t(i)]) : i;  // index -> id
-      throw NumericalFailure(e.quantity(), step_ + 1, double(time_), pid);
-    }
+    demps::with_step_context(f, step_ + 1, double(time_), particles_.template get<demps::field::Id>());
   }
   bool needs_rebuild() const {
     const auto& x = particles_.template get<demps::field::Position>();
