@@ -47,10 +47,10 @@ public:
   void after_step(const Solver& s, double& output_seconds) {
     if (!(f_.every > 0)) return;
     const double t = double(s.time());
-    if (next_ < 0) next_ = (std::floor(t / f_.every + 1e-9) + 1) * f_.every;
+    if (next_ < 0) next_ = first_multiple_after(t);
     if (t < next_ - 1e-12 * f_.every) return;
     write(s, output_seconds);
-    next_ = (std::floor(t / f_.every + 1e-9) + 1) * f_.every;
+    next_ = first_multiple_after(t);
   }
   /// At the end of the run (after the last step).
   template <class Solver>
@@ -74,6 +74,8 @@ public:
   }
 
 private:
+  double first_multiple_after(double t) const { return (std::floor(t / f_.every + 1e-9) + 1) * f_.every; }
+
   CheckpointFlags f_;
   double next_ = -1;
   long last_step_ = -1;
@@ -81,13 +83,23 @@ private:
   std::string last_;
 };
 
+/// The line a restarted run prints.
+template <class Solver>
+void report_restart(const std::string& path, const Solver& solver) {
+  std::printf("restarted from %s at t = %.6g s, step %ld\n", path.c_str(), double(solver.time()), long(solver.steps()));
+}
+
 /// Loads --restart into solver when given (returns whether it did) and says so.
 template <class Solver>
 bool restart_if_asked(const CheckpointFlags& f, Solver& solver) {
   if (f.restart.empty()) return false;
   io::read_checkpoint(f.restart, solver);
-  std::printf("restarted from %s at t = %.6g s, step %ld\n", f.restart.c_str(), double(solver.time()), long(solver.steps()));
+  report_restart(f.restart, solver);
   return true;
 }
+
+/// The first multiple of every at or after t: where a periodic output (VTK frame, sample) resumes after a
+/// restart at t, so that it falls on the same times as in the run that was never stopped.
+inline double first_multiple_from(double t, double every) { return std::ceil(t / every - 1e-9) * every; }
 
 }  // namespace demps::examples

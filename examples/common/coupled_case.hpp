@@ -12,7 +12,6 @@
 #include <demps/mps/variants.hpp>
 #include <demps/solver.hpp>
 
-#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -43,7 +42,7 @@ public:
     if (!fluid_) return;
     fluid_->resume_before(t);
     grains_->resume_before(t);
-    next_ = std::ceil(t / every_ - 1e-9) * every_;
+    next_ = first_multiple_from(t, every_);
   }
   template <class Solver>
   void maybe_write(const Solver& s, double& output_seconds) {

@@ -116,7 +116,7 @@ double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&
   po.quiet = f.quiet;
   io::ProgressLine progress(po);
   Stopwatch wall;
-  double next_frame = restarted ? std::ceil(double(fluid.time()) / f.vtk_every - 1e-9) * f.vtk_every : 0.0;
+  double next_frame = restarted ? first_multiple_from(double(fluid.time()), f.vtk_every) : 0.0;
   auto frame = [&] {
     if (series && fluid.time() >= next_frame - 1e-12) {
       ScopedTimer t(output_seconds);

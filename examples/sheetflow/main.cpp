@@ -72,21 +72,14 @@ void run(const Options& o) {
   lp.friction.mu_deposit = o.mu_deposit;
   lp.friction.mu_sheet = o.mu_sheet;
   // a restart reads the bed's surface from the checkpoint and skips the pour (the grains come from the file)
-  std::optional<ArchiveReader> restart;
+  std::optional<io::CheckpointReader> restart;
   sheetflow::Bed bed;
-  auto restart_context = [&](auto&& fn) {
-    try {
-      fn();
-    } catch (const ArchiveError& e) {
-      throw ArchiveError(fmt::format("cannot restart from '{}': {}", o.checkpoint.restart, e.what()));
-    }
-  };
   if (!o.checkpoint.restart.empty()) {
-    restart.emplace(io::open_checkpoint(o.checkpoint.restart));
-    restart_context([&] {
-      restart->expect("sheetflow");
-      bed.top = restart->get<double>();
-      bed.packing = restart->get<double>();
+    restart.emplace(o.checkpoint.restart);
+    restart->read([&](ArchiveReader& in) {
+      in.expect("sheetflow");
+      bed.top = in.get<double>();
+      bed.packing = in.get<double>();
     });
   } else {
     std::printf("pouring the bed (DEM only, %.2f s simulated) ...\n", o.settle_time);
@@ -119,12 +112,9 @@ void run(const Options& o) {
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
   if (restart) {
-    restart_context([&] {
-      solver.load_state(*restart);
-      if (!restart->at_end()) throw ArchiveError(fmt::format("{} bytes left after the state", restart->remaining()));
-    });
-    std::printf("restarted from %s at t = %.6g s, step %ld\n", o.checkpoint.restart.c_str(), double(solver.time()),
-                long(solver.steps()));
+    restart->read([&](ArchiveReader& in) { solver.load_state(in); });
+    restart->finish();
+    examples::report_restart(o.checkpoint.restart, solver);
   } else {
     scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
     scene::build_fluid_block(V::Zero().eval(), V(c.length, c.width, surface), o.l0,
@@ -167,7 +157,7 @@ void run(const Options& o) {
   const double steps_before = double(solver.steps()), dem_steps_before = double(grains.steps());
   std::vector<V> gravity_force(n_grains);
   const double t0 = double(solver.time());
-  double last_sample = t0, next_sample = restart ? std::ceil(t0 / o.sample_every - 1e-9) * o.sample_every : 0.0;
+  double last_sample = t0, next_sample = restart ? examples::first_multiple_from(t0, o.sample_every) : 0.0;
   double output_seconds = 0;
   if (restart && t0 > sample_start)
     std::printf("note: the profiles average from the restart at t = %.4g s, not from --sample-start = %.4g s\n", t0,

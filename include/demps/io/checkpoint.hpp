@@ -20,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace demps::io {
@@ -86,60 +87,72 @@ void write_checkpoint(const std::filesystem::path& path, const S& solver) {
   file.commit();
 }
 
-/// Opens a checkpoint and checks its frame (magic, version, byte order, length, checksum); returns a reader
-/// positioned at the payload, for callers that read a block of their own before the solver's state.
-/// Throws ArchiveError naming the file and the reason.
-inline ArchiveReader open_checkpoint(const std::filesystem::path& path) {
-  auto fail = [&](const std::string& what) {
-    return ArchiveError(fmt::format("cannot restart from '{}': {}", path.string(), what));
-  };
-  std::vector<std::byte> bytes;
-  {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw fail("cannot open the file");
-    std::array<std::byte, 1 << 16> chunk{};
-    std::size_t n = 0;
-    while ((n = std::fread(chunk.data(), 1, chunk.size(), f)) > 0) bytes.insert(bytes.end(), chunk.begin(), chunk.begin() + long(n));
-    std::fclose(f);
-  }
-  if (bytes.size() < detail::checkpoint_header_bytes + 8) throw fail(fmt::format("{} bytes: too short for a checkpoint", bytes.size()));
-  for (std::size_t k = 0; k < checkpoint_magic.size(); ++k)
-    if (char(bytes[k]) != checkpoint_magic[k]) throw fail("not a demps checkpoint (no DEMPSCKP magic)");
-  const auto version = detail::read_raw<std::uint32_t>(bytes, 8);
-  if (version != checkpoint_format_version)
-    throw fail(fmt::format("checkpoint format version {}, this build reads version {}", version, checkpoint_format_version));
-  if (detail::read_raw<std::uint32_t>(bytes, 12) != 0x01020304u) throw fail("written on a machine of the other byte order");
-  const auto length = detail::read_raw<std::uint64_t>(bytes, 16);
-  if (length != bytes.size() - detail::checkpoint_header_bytes - 8)
-    throw fail(fmt::format("payload length {} but the file holds {} bytes of payload (truncated or padded)", length,
-                           bytes.size() - detail::checkpoint_header_bytes - 8));
-  const std::size_t begin = detail::checkpoint_header_bytes, end = begin + std::size_t(length);
-  if (detail::read_raw<std::uint64_t>(bytes, end) != detail::fnv1a(bytes.data() + begin, std::size_t(length)))
-    throw fail("checksum mismatch (the file is corrupt)");
-  return ArchiveReader(std::move(bytes), begin, end);
-}
+/// An opened checkpoint: the frame (magic, version, byte order, length, checksum) checked on construction,
+/// then read in one or more stages with read(fn), fn(ArchiveReader&) - e.g. a block of the caller's own
+/// before the solver's state - and closed with finish(), which refuses bytes left unread (a file written by
+/// something else). Every ArchiveError names the file.
+class CheckpointReader {
+public:
+  explicit CheckpointReader(std::filesystem::path path) : path_(std::move(path)), r_(open(path_)) {}
 
-/// Runs fn(reader) on an opened checkpoint; an ArchiveError from fn gets the file's name, and bytes left
-/// unread afterwards are an error (the file was written by something else).
-template <class F>
-void read_checkpoint_with(const std::filesystem::path& path, F&& fn) {
-  ArchiveReader r = open_checkpoint(path);
-  try {
-    fn(r);
-  } catch (const ArchiveError& e) {
-    throw ArchiveError(fmt::format("cannot restart from '{}': {}", path.string(), e.what()));
+  template <class F>
+  void read(F&& fn) {
+    try {
+      fn(r_);
+    } catch (const ArchiveError& e) {
+      throw error(e.what());
+    }
   }
-  if (!r.at_end())
-    throw ArchiveError(fmt::format("cannot restart from '{}': {} bytes left after the state was read", path.string(),
-                                   r.remaining()));
-}
+  void finish() const {
+    if (!r_.at_end()) throw error(fmt::format("{} bytes left after the state was read", r_.remaining()));
+  }
+
+private:
+  ArchiveError error(const std::string& what) const { return error(path_, what); }
+  static ArchiveError error(const std::filesystem::path& path, const std::string& what) {
+    return ArchiveError(fmt::format("cannot restart from '{}': {}", path.string(), what));
+  }
+
+  static ArchiveReader open(const std::filesystem::path& path) {
+    auto fail = [&](const std::string& what) { return error(path, what); };
+    std::vector<std::byte> bytes;
+    {
+      std::FILE* f = std::fopen(path.c_str(), "rb");
+      if (!f) throw fail("cannot open the file");
+      std::array<std::byte, 1 << 16> chunk{};
+      std::size_t n = 0;
+      while ((n = std::fread(chunk.data(), 1, chunk.size(), f)) > 0) bytes.insert(bytes.end(), chunk.begin(), chunk.begin() + long(n));
+      std::fclose(f);
+    }
+    if (bytes.size() < detail::checkpoint_header_bytes + 8) throw fail(fmt::format("{} bytes: too short for a checkpoint", bytes.size()));
+    for (std::size_t k = 0; k < checkpoint_magic.size(); ++k)
+      if (char(bytes[k]) != checkpoint_magic[k]) throw fail("not a demps checkpoint (no DEMPSCKP magic)");
+    const auto version = detail::read_raw<std::uint32_t>(bytes, 8);
+    if (version != checkpoint_format_version)
+      throw fail(fmt::format("checkpoint format version {}, this build reads version {}", version, checkpoint_format_version));
+    if (detail::read_raw<std::uint32_t>(bytes, 12) != 0x01020304u) throw fail("written on a machine of the other byte order");
+    const auto length = detail::read_raw<std::uint64_t>(bytes, 16);
+    if (length != bytes.size() - detail::checkpoint_header_bytes - 8)
+      throw fail(fmt::format("payload length {} but the file holds {} bytes of payload (truncated or padded)", length,
+                             bytes.size() - detail::checkpoint_header_bytes - 8));
+    const std::size_t begin = detail::checkpoint_header_bytes, end = begin + std::size_t(length);
+    if (detail::read_raw<std::uint64_t>(bytes, end) != detail::fnv1a(bytes.data() + begin, std::size_t(length)))
+      throw fail("checksum mismatch (the file is corrupt)");
+    return ArchiveReader(std::move(bytes), begin, end);
+  }
+
+  std::filesystem::path path_;
+  ArchiveReader r_;
+};
 
 /// Reads a checkpoint into solver (which must have been built with the same type, box and spacing).
 /// Throws ArchiveError, naming the file and what does not match. A Fluid or Grains that refuses a checkpoint
 /// is unchanged; a Coupled solver may have taken its fluid's part already: do not step it after a refusal.
 template <LoadsState S>
 void read_checkpoint(const std::filesystem::path& path, S& solver) {
-  read_checkpoint_with(path, [&](ArchiveReader& r) { solver.load_state(r); });
+  CheckpointReader in(path);
+  in.read([&](ArchiveReader& r) { solver.load_state(r); });
+  in.finish();
 }
 
 }  // namespace demps::io
