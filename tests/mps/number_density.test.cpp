@@ -27,7 +27,7 @@ TEMPLATE_TEST_CASE_SIG("fused number density and rate equal the separate passes"
   mps::number_density(k, v, std::span<double>(n));
   mps::number_density_rate(k, v, std::span<const Vec<D, double>>(vel), std::span<double>(rate));
   mps::number_density_and_rate(k, v, std::span<const Vec<D, double>>(vel), std::span<double>(nf), std::span<double>(rf));
-  mps::number_density_pressure_rows(k, v, std::span<double>(np));
+  mps::number_density(k, v, std::span<double>(np), mps::Rows::carrying_pressure);
   std::size_t dummies = 0;
   for (std::size_t i = 0; i < L.x.size(); ++i) {
     if (L.kind[i] == std::uint8_t(mps::ParticleKind::Dummy)) {

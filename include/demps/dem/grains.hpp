@@ -514,10 +514,6 @@ private:
                              steps_, time_, long(s_.template get<field::Id>()[std::size_t(bad)]));
   }
 
-  /// The minimum image of a displacement (grains are wrapped at each list build and move less than skin/2
-  /// between builds, and periods are >= 2 cutoffs, so Box::nearest_image's precondition holds).
-  DEMPS_DEM_INLINE VecT nearest_image(const VecT& d) const noexcept { return box_.nearest_image(d); }
-
   static Ang zero_ang() noexcept {
     if constexpr (D == 2)
       return T(0);
@@ -546,7 +542,9 @@ private:
     for (Index k = kb; k < ke; ++k) {
       const auto j = std::size_t(list_.indices[std::size_t(k)]);
       ContactState<D, T>& st = hist_.pairs[std::size_t(k)];
-      const VecT d = nearest_image(VecT(x[j] - xi));
+      // grains are wrapped at each list build and move less than skin/2 between builds, and periods are
+      // >= 2 cutoffs: Box::nearest_image's precondition holds
+      const VecT d = box_.nearest_image(VecT(x[j] - xi));
       const T rsum = ri + r[j];
       const T d2 = d.squaredNorm();
       if (d2 >= rsum * rsum || (fi && fx[j])) {  // eq. (21): not in J

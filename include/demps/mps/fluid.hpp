@@ -345,7 +345,7 @@ public:
       if constexpr (Source::needs_rate)
         number_density_and_rate(kernel_, v, std::span<const VecT>(u_star_), std::span<T>(n), std::span<T>(rate_star_));
       else
-        number_density_pressure_rows(kernel_, v, std::span<T>(n));
+        number_density(kernel_, v, std::span<T>(n), Rows::carrying_pressure);
       auto& surface = particles_.template get<field::Surface>();
       detect_free_surface(kernel_, v, std::span<const T>(n), ref_.n0, surface_, std::span<std::uint8_t>(surface));
 #if defined(_OPENMP)

@@ -11,16 +11,22 @@
 
 namespace demps::mps {
 
+/// Which rows a pass computes: every particle, or those that carry pressure (fluid and wall; a dummy
+/// particle's own n and rate are never read by the fluid step: they get 0).
+enum class Rows { all, carrying_pressure };
+
 template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
-void number_density(const K& k, const PairView<D, T>& v, std::span<T> n) {
+void number_density(const K& k, const PairView<D, T>& v, std::span<T> n, Rows rows = Rows::all) {
   const auto N = static_cast<std::ptrdiff_t>(v.size());
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
-  for (std::ptrdiff_t i = 0; i < N; ++i) {
+  for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
+    const auto i = std::size_t(ii);
     T s = 0;
-    v.for_each_neighbor(std::size_t(i), k.radius(), [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
-    n[std::size_t(i)] = s;
+    if (rows == Rows::all || v.kind_of(i) != ParticleKind::Dummy)
+      v.for_each_neighbor(i, k.radius(), [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
+    n[i] = s;
   }
 }
 
@@ -40,10 +46,9 @@ void number_density_rate(const K& k, const PairView<D, T>& v, std::span<const Ve
   }
 }
 
-/// Both in one pass over the pairs, for the particles that carry pressure (fluid and wall; a dummy
-/// particle's own n and rate are never read: they get 0). What the fluid step uses: half the pair
-/// traversals of two separate calls, none for dummy rows. Bit-identical to number_density and
-/// number_density_rate on the rows it computes.
+/// Both in one pass over the pairs, for the rows that carry pressure (Rows::carrying_pressure: dummies get
+/// 0). What the fluid step uses: half the pair traversals of two separate calls, none for dummy rows.
+/// Bit-identical to number_density and number_density_rate on the rows it computes.
 template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
 void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<const Vec<D, T>> u, std::span<T> n,
                              std::span<T> rate) {
@@ -53,35 +58,16 @@ void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<cons
 #endif
   for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
     const auto i = std::size_t(ii);
-    if (v.kind_of(i) == ParticleKind::Dummy) {
-      n[i] = T(0);
-      rate[i] = T(0);
-      continue;
-    }
-    const Vec<D, T> ui = u[i];
     T s = 0, q = 0;
-    v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-      s += k.w(r);
-      q += k.dw(r) / r * d.dot(u[j] - ui);
-    });
+    if (v.kind_of(i) != ParticleKind::Dummy) {
+      const Vec<D, T> ui = u[i];
+      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+        s += k.w(r);
+        q += k.dw(r) / r * d.dot(u[j] - ui);
+      });
+    }
     n[i] = s;
     rate[i] = q;
-  }
-}
-
-/// number_density for the particles that carry pressure only (dummies get 0).
-template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
-void number_density_pressure_rows(const K& k, const PairView<D, T>& v, std::span<T> n) {
-  const auto N = static_cast<std::ptrdiff_t>(v.size());
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
-#endif
-  for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
-    const auto i = std::size_t(ii);
-    T s = 0;
-    if (v.kind_of(i) != ParticleKind::Dummy)
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
-    n[i] = s;
   }
 }
 
