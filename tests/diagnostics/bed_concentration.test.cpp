@@ -44,6 +44,20 @@ TEST_CASE("bed concentration: bins slower than the fraction of the fastest, fixe
   CHECK(cut.concentration == Approx((0.58 + 0.56) / 2));
 }
 
+TEST_CASE("bed concentration: a bin without samples above the bed (a sphere's cap at the top of the flow) is "
+          "not immobile", "[diagnostics][bed]") {
+  // the default sheetflow's profile, shortened: fixed-only bins below, a still bed, the sheet layer, and a
+  // top bin that only the caps of grains centred below reach (no velocity sample there)
+  const std::vector<GrainProfileRow<double>> rows{
+      row(0.5, 0, 0, 0.65, 0),      row(1.5, 0, 0, 0.54, 0),       row(2.5, 0.001, 0, 0.60, 10),
+      row(3.5, 0.002, 0, 0.58, 10), row(4.5, 0.4, 0, 0.20, 10),    row(5.5, 0.9, 0, 0.01, 10),
+      row(6.5, 0, 0, 1e-4, 0)};
+  const auto b = bed_concentration<double>(rows);
+  CHECK(b.bins == 4);
+  CHECK(b.concentration == Approx((0.65 + 0.54 + 0.60 + 0.58) / 4));
+  CHECK(b.z_top == 3.5);
+}
+
 TEST_CASE("bed concentration: NaN when nothing qualifies; refuses a bad fraction", "[diagnostics][bed]") {
   const std::vector<GrainProfileRow<double>> empty{row(0.5, 0, 0, 0.0, 0)};
   const auto b = bed_concentration<double>(empty);

@@ -37,8 +37,12 @@ struct BedConcentration {
 
 /// The mean grain speed of a bin is |(u_mean, w_mean)|, the magnitude of its mean velocity. A bin counts
 /// as immobile when it holds grains (concentration > 0), its centre is at or above z_min, and either its
-/// speed is below speed_fraction * max speed or it has no free grain-sample (only fixed grains). Every
-/// such bin is averaged, with equal weight; bins holding no grain are ignored. NaN when none qualifies.
+/// speed is below speed_fraction * max speed, or it has no free grain-sample and lies below the lowest bin
+/// that has one (the fixed layer under the bed). A bin without samples above that - the top of the flow,
+/// reached by the spheres of grains whose centres are in the bin below - is not the bed: counting it
+/// (as this function did before 2026-12-13) put a near-zero concentration into the bed's mean (0.537
+/// instead of 0.565 in the default sheetflow run). Every such bin is averaged, with equal weight; bins
+/// holding no grain are ignored. NaN when none qualifies.
 template <Scalar T>
 BedConcentration<T> bed_concentration(std::span<const GrainProfileRow<T>> rows,
                                       const BedConcentrationParameters<T>& p = {}) {
@@ -55,10 +59,13 @@ BedConcentration<T> bed_concentration(std::span<const GrainProfileRow<T>> rows,
   if (!any) vmax = 0;  // only fixed grains: every occupied bin is immobile
   out.max_speed = vmax;
   out.speed_threshold = p.speed_fraction * vmax;
+  T lowest_sampled = std::numeric_limits<T>::infinity();
+  for (const auto& r : rows)
+    if (r.samples > 0) lowest_sampled = std::min(lowest_sampled, r.z);
   T sum = 0;
   for (const auto& r : rows) {
     if (!(r.concentration > T(0)) || r.z < p.z_min) continue;
-    if (r.samples > 0 && !(speed(r) < out.speed_threshold)) continue;
+    if (r.samples > 0 ? !(speed(r) < out.speed_threshold) : !(r.z < lowest_sampled)) continue;
     sum += r.concentration;
     ++out.bins;
     out.z_top = std::isnan(out.z_top) ? r.z : std::max(out.z_top, r.z);
