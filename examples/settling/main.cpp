@@ -1,11 +1,17 @@
 // One grain released in still water in a 3D tank: the first check of a fluid-grain coupling. A grain
 // heavier than water must reach a terminal velocity (Ferguson & Church 2004 give ~0.23 m/s for d = 3.5 mm,
 // s = 1.54); a neutrally buoyant one (s = 1) must stay where it is.
-//   settling --out out/settling [--s 1.54] [--d 0.0035] [--l0 0.0035] [--end-time 0.6] [--vtk]
+//   settling --out out/settling [--s 1.54] [--d 0.0035] [--l0 0.0035] [--end-time 0.6] [--settle-time 1] [--vtk]
+// The water first relaxes alone for --settle-time seconds: an MPS fluid started on a cubic lattice
+// rearranges for about a second (its lower layers slide into a denser packing and the column sinks by
+// about l0; ECS, eq. 11, restores no static density error), and a grain released into it would be carried
+// down with it (docs/results/sheetflow.md, "Neutral buoyancy"). The grain is released at t = settle-time;
+// --end-time is the time after the release, and trajectory.csv's t counts from the release.
 // Metrics (summary.json): terminal_velocity (mean downward speed over 40-80 % of the fall height, or, when
 // the grain does not fall, the largest speed), reference_velocity, terminal_velocity_rel_error,
 // terminal_drift_rel (the change of the speed between the two halves of that window: small when settled),
-// max_displacement_d (largest displacement / d, the neutral-buoyancy check). Also trajectory.csv.
+// max_displacement_d (largest displacement / d after the release, the neutral-buoyancy check),
+// fluid_rms_speed_at_release (how still the water was). Also trajectory.csv.
 #include "common/coupled_case.hpp"
 
 #include <demps/io/cli.hpp>
@@ -14,13 +20,14 @@
 #include <demps/scene/tank.hpp>
 
 #include <cmath>
+#include <limits>
 
 using namespace demps;
 
 namespace {
 struct Options {
   std::string out = "out/settling", variant = "enhanced", rotation = "free";
-  double s = 1.54, d = 0.0035, l0 = 0.0035, end_time = 0.6, width_d = 10, depth_d = 40, release_d = 6;
+  double s = 1.54, d = 0.0035, l0 = 0.0035, end_time = 0.6, settle_time = 1.0, width_d = 10, depth_d = 40, release_d = 6;
   double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
   int threads = 0;
   bool vtk = false, quiet = false;
@@ -63,7 +70,6 @@ void run(const Options& o) {
                            [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
 
   const V release(width / 2, width / 2, depth - o.release_d * o.d);
-  grains.add(release, o.d / 2, o.s * rho_l);
   for (int a = 0; a < 3; ++a) {  // the tank's inner faces
     V n = V::Zero();
     n[a] = 1;
@@ -71,25 +77,47 @@ void run(const Options& o) {
     if (a < 2) grains.add_plane(dem::Plane<3, T>(tank.hi, -n));
   }
 
-  // with --restart the state (scene included) comes from the checkpoint; the trajectory starts there
+  // with --restart the state (scene included, the grain once released) comes from the checkpoint; the
+  // trajectory starts there
   examples::Checkpointer checkpoints(o.checkpoint);
   const bool restarted = examples::restart_if_asked(o.checkpoint, solver);
+  double fluid_rms_at_release = std::numeric_limits<double>::quiet_NaN();
+  const auto release_if_due = [&](const Solver& s) {
+    if (grains.size() > 0 || s.time() < T(o.settle_time) * (T(1) - T(1e-12))) return;
+    grains.add(release, o.d / 2, o.s * rho_l);
+    const auto& fs = s.fluid().particles();
+    const auto& u = fs.template get<field::Velocity>();
+    const auto& kind = fs.template get<mps::field::Kind>();
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < u.size(); ++i)
+      if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) sum += u[i].squaredNorm(), ++n;
+    fluid_rms_at_release = std::sqrt(sum / double(std::max<std::size_t>(n, 1)));
+  };
   examples::CoupledVtk vtk(o.vtk, o.out, o.vtk_every);
   if (restarted) vtk.resume_before(double(solver.time()));
   io::ProgressOptions po;
-  po.end_time = o.end_time;
+  po.end_time = o.settle_time + o.end_time;
   po.quiet = o.quiet;
   io::ProgressLine progress(po);
   std::vector<double> ts, zs, ws;
   double output_seconds = 0, max_disp = 0;
   Stopwatch wall;
   if (!restarted) solver.fluid().initialize();
+  release_if_due(solver);
   vtk.maybe_write(solver, output_seconds);
-  solver.run_until(o.end_time, [&](const Solver& s) {
+  solver.run_until(T(o.settle_time + o.end_time), [&](const Solver& s) {
     checkpoints.after_step(s, output_seconds);
+    release_if_due(s);
+    if (grains.size() == 0) {
+      vtk.maybe_write(s, output_seconds);
+      progress.update(s.steps(), double(s.time()),
+                      fmt::format("water settling  PPE {} it", s.fluid().last_ppe().iterations));
+      return;
+    }
     const auto& gs = s.grains().storage();
     const V x = gs.template get<dem::field::Position>()[0], v = gs.template get<dem::field::Velocity>()[0];
-    ts.push_back(double(s.time()));
+    ts.push_back(double(s.time()) - o.settle_time);
     zs.push_back(x[2]);
     ws.push_back(v[2]);
     max_disp = std::max(max_disp, double(s.grains().box().minimum_image(V(x - release)).norm()));
@@ -115,10 +143,12 @@ void run(const Options& o) {
       .metric("terminal_velocity_rel_error", w_ref != 0 ? terminal / std::abs(w_ref) - 1 : terminal)
       .metric("terminal_drift_rel", drift)
       .metric("window_samples", double(settled.samples))
-      .metric("max_displacement_d", max_disp / o.d);
+      .metric("max_displacement_d", max_disp / o.d)
+      .metric("fluid_rms_speed_at_release", fluid_rms_at_release);
   sum.parameter("s", o.s).parameter("d", o.d).parameter("l0_over_d", o.l0 / o.d).parameter("nu", o.nu)
       .parameter("width", width).parameter("depth", depth).parameter("rotation", o.rotation)
-      .parameter("fluid_variant", o.variant).parameter("end_time", o.end_time);
+      .parameter("fluid_variant", o.variant).parameter("end_time", o.end_time)
+      .parameter("settle_time", o.settle_time);
   std::printf("settling s = %.3g, d = %.3g m, l0/d = %.3g: terminal velocity %.4f m/s (reference %.4f, %+.1f %%), "
               "drift %+.1f %%, max displacement %.3g d\n",
               o.s, o.d, o.l0 / o.d, terminal, std::abs(w_ref), 100 * (w_ref != 0 ? terminal / std::abs(w_ref) - 1 : 0),
@@ -133,7 +163,9 @@ int main_impl(int argc, char** argv) {
   cli.add("--s", o.s, "grain specific density rho_s / rho_l").greater_than(0.0).at_most(20.0);
   cli.add("--d", o.d, "grain diameter [m]").greater_than(0.0).at_most(0.1);
   cli.add("--l0", o.l0, "fluid particle spacing [m]").greater_than(0.0).at_most(0.1);
-  cli.add("--end-time", o.end_time, "simulated time [s]").greater_than(0.0).at_most(100.0);
+  cli.add("--end-time", o.end_time, "simulated time after the release [s]").greater_than(0.0).at_most(100.0);
+  cli.add("--settle-time", o.settle_time, "the water alone relaxes from its lattice this long before the release [s]")
+      .at_least(0.0).at_most(100.0);
   cli.add("--width", o.width_d, "tank width in grain diameters").at_least(4.0).at_most(200.0);
   cli.add("--depth", o.depth_d, "water depth in grain diameters").at_least(8.0).at_most(1000.0);
   cli.add("--release", o.release_d, "release depth below the surface in grain diameters").at_least(1.0).at_most(100.0);

@@ -9,11 +9,11 @@
 namespace demps::test {
 
 template <int D, class Scheme = coupling::VolumeFraction, class Rotation = dem::LockedRotation,
-          class Forcing = dem::FluidForcing>
+          class Forcing = dem::FluidForcing, class FluidT = mps::HlHsEcsDsFluid<D, double>>
 struct CoupledTank {
   using T = double;
   using V = Vec<D, T>;
-  using Fluid = mps::HlHsEcsDsFluid<D, T>;
+  using Fluid = FluidT;
   using Grains = dem::Grains<D, T, dem::LinearSpringDashpot<dem::ConstantFriction>, Rotation, Forcing>;
   using Solver = Coupled<Fluid, Grains, Scheme>;
 

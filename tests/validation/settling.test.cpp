@@ -2,7 +2,8 @@
 // resolution l0 = d, against Ferguson & Church (2004) (0.233 m/s for s = 1.54), and a neutrally buoyant
 // grain that must stay put. The target is 10 %; at l0 = d the coupling resolves no wake, so this measures
 // how far the paper's resolution is from the reference (docs/results/sheetflow.md has the numbers and the
-// l0/d dependence).
+// l0/d dependence). As in examples/settling, the water first relaxes alone from its initial lattice (the
+// column sinks by about l0 over the first second) and the grain is released into it afterwards.
 #include "../coupling/coupled_tank.hpp"
 
 #include <catch2/catch.hpp>
@@ -11,23 +12,50 @@ using namespace demps;
 
 namespace {
 struct Fall {
-  double terminal = 0, drift = 0, max_disp = 0;
+  double terminal = 0, drift = 0, max_disp = 0, max_disp_from_fluid = 0;
 };
 
-Fall settle(double s, double end_time) {
-  const double d = 0.0035;
-  test::CoupledTank<3, coupling::VolumeFraction, dem::FreeRotation> c(d, 10 * d, 40 * d);
-  const Vec<3, double> x0(5 * d, 5 * d, 34 * d);
-  c.solver.grains().add(x0, d / 2, s * 1000);
+constexpr double kD = 0.0035, kSettle = 1.0;
+
+/// The grain released at kSettle into the enhanced fluid; max_disp_from_fluid follows the mean position of
+/// the fluid particles that started within 1.5 d of the grain's centre.
+Fall settle(double s, double fall_time) {
+  test::CoupledTank<3, coupling::VolumeFraction, dem::FreeRotation, dem::FluidForcing, mps::EnhancedFluid<3, double>>
+      c(kD, 10 * kD, 40 * kD);
+  const Vec<3, double> x0(5 * kD, 5 * kD, 34 * kD);
+  c.solver.fluid().initialize();
+  c.solver.run_until(kSettle, [](const auto&) {});
+  c.solver.grains().add(x0, kD / 2, s * 1000);
+
+  const auto& fs = c.solver.fluid().particles();
+  std::vector<std::int64_t> near;
+  Vec<3, double> fluid0 = Vec<3, double>::Zero();
+  for (std::size_t i = 0; i < fs.size(); ++i)
+    if (fs.template get<mps::field::Kind>()[i] == std::uint8_t(mps::ParticleKind::Fluid) &&
+        (fs.template get<field::Position>()[i] - x0).norm() < 1.5 * kD) {
+      near.push_back(fs.template get<field::Id>()[i]);
+      fluid0 += fs.template get<field::Position>()[i];
+    }
+  REQUIRE(near.size() >= 8);
+  fluid0 /= double(near.size());
+
   std::vector<double> z, w;
   Fall f;
-  c.solver.run_until(end_time, [&](const auto& sv) {
+  c.solver.run_until(kSettle + fall_time, [&](const auto& sv) {
     const auto& gs = sv.grains().storage();
-    z.push_back(gs.template get<dem::field::Position>()[0][2]);
+    const Vec<3, double> xg = gs.template get<dem::field::Position>()[0];
+    z.push_back(xg[2]);
     w.push_back(gs.template get<dem::field::Velocity>()[0][2]);
-    f.max_disp = std::max(f.max_disp, (gs.template get<dem::field::Position>()[0] - x0).norm() / d);
+    f.max_disp = std::max(f.max_disp, (xg - x0).norm() / kD);
+    const auto& p = sv.fluid().particles();
+    Vec<3, double> fluid = Vec<3, double>::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (std::find(near.begin(), near.end(), p.template get<field::Id>()[i]) != near.end())
+        fluid += p.template get<field::Position>()[i];
+    fluid /= double(near.size());
+    f.max_disp_from_fluid = std::max(f.max_disp_from_fluid, ((xg - x0) - (fluid - fluid0)).norm() / kD);
   });
-  const auto settled = coupling::settled_speed<double>(z, w, x0[2], d);  // as examples/settling
+  const auto settled = coupling::settled_speed<double>(z, w, x0[2], kD);  // as examples/settling
   if (settled.samples >= 4) {
     f.terminal = settled.speed;
     f.drift = settled.drift;
@@ -37,7 +65,7 @@ Fall settle(double s, double end_time) {
 }  // namespace
 
 TEST_CASE("settling velocity of the paper's grain at l0 = d", "[validation][coupling][settling]") {
-  const double ref = coupling::FergusonChurch<double>{}(0.0035, 1.54, 1e-6, 9.81);
+  const double ref = coupling::FergusonChurch<double>{}(kD, 1.54, 1e-6, 9.81);
   const Fall f = settle(1.54, 0.8);
   INFO("terminal velocity " << f.terminal << " m/s, reference " << ref << " m/s (" << 100 * (f.terminal / ref - 1)
                             << " %), drift over the window " << 100 * f.drift << " %");
@@ -48,6 +76,10 @@ TEST_CASE("settling velocity of the paper's grain at l0 = d", "[validation][coup
 
 TEST_CASE("a neutrally buoyant grain stays at rest in 3D", "[validation][coupling][settling]") {
   const Fall f = settle(1.0, 0.5);
-  INFO("largest displacement " << f.max_disp << " d");
+  // The issue's criterion. It fails (0.59 d on 2026-12-13) because the water itself is not at rest: the
+  // enhanced fluid in this 3D tank keeps an rms velocity of 1.1-1.4 cm/s for any dt from 0.7 to 2.8 ms, and
+  // the grain goes with it (docs/results/sheetflow.md, "Neutral buoyancy"); the INFO line shows both.
+  INFO("largest displacement " << f.max_disp << " d; relative to the mean of the fluid particles that started "
+       "around it " << f.max_disp_from_fluid << " d");
   CHECK(f.max_disp < 0.25);
 }
