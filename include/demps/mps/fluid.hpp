@@ -129,6 +129,10 @@ public:
   const PpeStats<T>& last_ppe() const noexcept { return last_ppe_; }
   T last_dt() const noexcept { return last_dt_; }
   StepLimit last_limit() const noexcept { return last_limit_; }
+  /// A solver that keeps a setup across steps (Solver::stable_rows, the AMG) gets a row for every pressure
+  /// particle in storage order (ppe_assembly.hpp, PpeRows::stable), and is told when sorting reorders them.
+  static constexpr PpeRows ppe_rows = requires { requires Solver::stable_rows; } ? PpeRows::stable : PpeRows::unknowns;
+
   Solver& ppe_solver() noexcept { return solver_; }
   std::size_t count(ParticleKind k) const {
     const auto& kind = particles_.template get<field::Kind>();
@@ -359,7 +363,7 @@ public:
       }
       assemble_ppe(kernel_, laplacian_, v, std::span<const std::uint8_t>(surface), std::span<const T>(source_i_),
                    std::span<const T>(rho), std::span<const T>(p), dt, params_.bulk_modulus > T(0) ? T(1) / params_.bulk_modulus : T(0),
-                   ppe_);
+                   ppe_, ppe_rows);
     }
     {
       ScopedTimer t(timings_.ppe_solve);
@@ -429,6 +433,7 @@ private:
 
   void sort_and_build() {
     with_step_context([&] { neighbor::sort_by_cell(particles_, cells_); });
+    if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // rows are particles: reordered
     build_only();
   }
   void build_only() {

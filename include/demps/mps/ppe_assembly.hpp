@@ -5,6 +5,12 @@
 // equation. Row i:  sum_{j carries p} L_ij p_i - sum_{j unknown} L_ij p_j + c_i p_i = -(rho_i/dt) s_i,
 // where c_i = rho_i/(dt^2 K) is the optional weak-compressibility term (K the bulk modulus; 0 = off).
 // The matrix is filled directly in compressed-row form (two passes: count, fill), in parallel.
+//
+// PpeRows::stable keeps a row for every particle that carries pressure, surface ones included: a surface
+// row is the identity with b = 0 and x = 0 (so p = 0 there, the same solution), and its column still drops
+// out of the other rows. The rows are then the particles in storage order whatever the free surface does
+// from step to step, which lets a solver keep a setup made for an earlier matrix (the AMG hierarchy: its
+// aggregates are sets of rows). PpeRows::unknowns (the default) numbers only the unknowns: a smaller system.
 #include "demps/core/types.hpp"
 #include "demps/kernel/kernel_concept.hpp"
 #include "demps/mps/laplacian.hpp"
@@ -27,17 +33,21 @@ struct PpeSystem {
   std::vector<Index> row_nnz;   ///< scratch: nonzeros per row
 };
 
+/// Which particles get a row of the PPE (file comment).
+enum class PpeRows { unknowns, stable };
+
 /// Builds the unknown map, the matrix, the right-hand side and the warm start (from p).
 template <kernel::Kernel K, class Lap, int D = K::dim, Scalar T = typename K::scalar>
   requires LaplacianScheme<Lap, K>
 void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span<const std::uint8_t> surface,
                   std::span<const T> source, std::span<const T> rho, std::span<const T> p, T dt,
-                  T inv_bulk_modulus, PpeSystem<T>& sys) {
+                  T inv_bulk_modulus, PpeSystem<T>& sys, PpeRows layout = PpeRows::unknowns) {
   const std::size_t N = v.size();
+  const bool stable = layout == PpeRows::stable;
   sys.row_of.assign(N, -1);
   sys.particle.clear();
   for (std::size_t i = 0; i < N; ++i)
-    if (v.kind_of(i) != ParticleKind::Dummy && !surface[i]) {
+    if (v.kind_of(i) != ParticleKind::Dummy && (stable || !surface[i])) {
       sys.row_of[i] = static_cast<Index>(sys.particle.size());
       sys.particle.push_back(static_cast<Index>(i));
     }
@@ -50,7 +60,8 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
   for (std::ptrdiff_t r = 0; r < rows; ++r) {
     const auto i = std::size_t(sys.particle[std::size_t(r)]);
     Index c = 1;  // the diagonal
-    v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T) { c += sys.row_of[j] >= 0 ? 1 : 0; });
+    if (!surface[i])  // (a stable layout's surface row is the diagonal alone)
+      v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T) { c += sys.row_of[j] >= 0 && !surface[j] ? 1 : 0; });
     sys.row_nnz[std::size_t(r)] = c;
   }
   PpeMatrix<T>& A = sys.A;
@@ -70,6 +81,13 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
 #endif
   for (std::ptrdiff_t r = 0; r < rows; ++r) {
     const auto i = std::size_t(sys.particle[std::size_t(r)]);
+    if (surface[i]) {  // stable layout: p_i = 0 as an identity row
+      inner[outer[r]] = static_cast<Index>(r);
+      val[outer[r]] = T(1);
+      sys.b[r] = T(0);
+      sys.x[r] = T(0);
+      continue;
+    }
     // Neighbour rows are sorted by particle index and row_of is increasing, so columns come out sorted;
     // the diagonal is inserted at its place.
     Index k0 = outer[r];
@@ -80,7 +98,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       const T L = lap.coefficient(k, rr);
       diag += L;
       const Index cj = sys.row_of[j];
-      if (cj < 0) return;
+      if (cj < 0 || surface[j]) return;
       if (diag_pos < 0 && cj > r) {
         diag_pos = k0;
         inner[k0++] = static_cast<Index>(r);

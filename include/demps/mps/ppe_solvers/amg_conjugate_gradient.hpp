@@ -32,6 +32,9 @@ public:
   using scalar = T;
   using hierarchy_scalar = HierarchyScalar;
   static constexpr std::string_view name = "CG+SA-AMG";
+  /// Asks mps::Fluid for a row per pressure particle whatever the free surface does (PpeRows::stable), so
+  /// that a kept hierarchy still matches the matrix's rows from one step to the next.
+  static constexpr bool stable_rows = true;
 
   explicit AmgConjugateGradient(AmgParams p = {}) : hierarchy_(p) {}
 
