@@ -85,6 +85,8 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .metric("fluid_particles", double(s.fluid().particles().size()))
       .metric("grains", double(s.grains().size()))
       .metric("dem_steps", double(s.grains().steps()));
+  if constexpr (requires { s.fluid().ppe_solver().rebuilds(); })  // a solver that keeps a setup (AMG)
+    r.metric("ppe_setup_rebuilds", double(s.fluid().ppe_solver().rebuilds()));
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))

@@ -134,6 +134,7 @@ public:
   static constexpr PpeRows ppe_rows = requires { requires Solver::stable_rows; } ? PpeRows::stable : PpeRows::unknowns;
 
   Solver& ppe_solver() noexcept { return solver_; }
+  const Solver& ppe_solver() const noexcept { return solver_; }
   std::size_t count(ParticleKind k) const {
     const auto& kind = particles_.template get<field::Kind>();
     return std::size_t(std::count(kind.begin(), kind.end(), std::uint8_t(k)));

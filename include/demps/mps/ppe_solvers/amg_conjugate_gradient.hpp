@@ -49,6 +49,7 @@ public:
     hierarchy_.set_fine(A);
     if (rebuild) {
       hierarchy_.build();
+      ++rebuilds_;
       since_rebuild_ = 0;
       rebuilt_ = true;
       first_solve_after_rebuild_ = true;
@@ -169,6 +170,8 @@ public:
   const amg::Hierarchy<HierarchyScalar>& hierarchy() const noexcept { return hierarchy_; }
   /// Whether the last compute() rebuilt the hierarchy (false: refreshed).
   bool rebuilt() const noexcept { return rebuilt_; }
+  /// Full rebuilds so far (a run's setup cost: compare with its number of solves).
+  long rebuilds() const noexcept { return rebuilds_; }
 
 private:
   amg::Hierarchy<HierarchyScalar> hierarchy_;
@@ -176,6 +179,7 @@ private:
   PpeVector<T> r_, z_, p_, q_;
   double pending_setup_ = 0.0, cycle_cost_ = 0.0;
   int since_rebuild_ = 0, reference_iterations_ = 0;
+  long rebuilds_ = 0;
   bool rebuilt_ = true, force_rebuild_ = false, first_solve_after_rebuild_ = true;
 };
 
