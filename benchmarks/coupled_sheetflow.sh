@@ -2,7 +2,8 @@
 # Coupled-step throughput of the sheetflow case: the default channel and the paper-scale channel (~98k
 # grains + ~123k fluid particles + walls, ~280k particles), on 1 and 2 threads, from short runs of the
 # example. Prints particle-steps/s and the breakdown (neighbour, prediction, PPE assembly, PPE, correction,
-# projection, DEM, output) and the projected wall time of the paper-scale 30 s run; writes a CSV.
+# projection, DEM, output) and the projected wall time of the paper-scale 30 s run; writes a CSV. The
+# paper-scale case runs with its default PPE solver (AMG) and again with CG+Jacobi (paper-cg).
 #   benchmarks/coupled_sheetflow.sh [build-dir] [out-dir]
 # Run it on an idle machine (OMP_WAIT_POLICY=passive is set: spinning threads distort a shared machine).
 set -euo pipefail
@@ -21,13 +22,14 @@ threads=${DEMPS_BENCH_THREADS:-1 2}
 for t in $threads; do
   run default $t --end-time 0.3 --sample-start 10
   run paper $t --paper-scale --lattice-bed --end-time 0.01 --settle-time 0.05 --sample-start 10
+  run paper-cg $t --paper-scale --lattice-bed --end-time 0.01 --settle-time 0.05 --sample-start 10 --ppe cg-jacobi
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 keys = ["neighbor", "prediction", "ppe_assembly", "ppe", "correction", "projection", "dem", "output"]
 rows = []
-for name in ("default", "paper"):
+for name in ("default", "paper", "paper-cg"):
     for t in (1, 2):
         path = os.path.join(out, f"{name}-t{t}", "summary.json")
         if not os.path.exists(path):

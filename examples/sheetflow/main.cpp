@@ -25,7 +25,7 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "enhanced", ppe = "cg-jacobi";
+  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto";
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
   double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
@@ -300,8 +300,9 @@ int main_impl(int argc, char** argv) {
   cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);
   cli.add("--friction-band", o.band_d, "depth of the friction interpolation band below the bed top [d]").greater_than(0.0).at_most(100.0);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
-  cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG, kept across steps; enhanced only)")
-      .one_of({"cg-jacobi", "amg"});
+  cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
+          "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")
+      .one_of({"auto", "cg-jacobi", "amg"});
   cli.add("--paper-scale", o.paper_scale, "the paper's size: 20 cm wide, ~98k grains, ~123k fluid particles");
   cli.add("--seed", o.seed, "random seed of the pour");
   cli.add("--lattice-bed", o.lattice_bed, "start the bed from a jittered lattice (settles fast; for large throughput runs)");
@@ -318,11 +319,14 @@ int main_impl(int argc, char** argv) {
     o.bed_d = 33;
     o.water_d = 14;
   }
+  // The AMG pays at ~10^5 unknowns (CG+Jacobi: ~110 iterations per step there) and costs more than it saves
+  // at the default channel's ~2000 (docs/results/sheetflow.md, "Paper scale").
+  if (o.ppe == "auto") o.ppe = o.paper_scale && o.variant == "enhanced" ? "amg" : "cg-jacobi";
+  if (o.ppe == "amg" && o.variant != "enhanced")
+    throw InvalidParameter("--ppe", o.ppe, fmt::format("cg-jacobi with --variant {} (amg: enhanced only)", o.variant));
   parallel::set_threads(o.threads);
   std::filesystem::create_directories(o.out);
   if (o.ppe == "amg") {
-    if (o.variant != "enhanced")
-      throw InvalidParameter("--ppe", o.ppe, fmt::format("cg-jacobi with --variant {} (amg: enhanced only)", o.variant));
     run<mps::EnhancedFluid<3, double, mps::AmgConjugateGradient<double>>>(o);
   } else {
     examples::dispatch_coupled_fluid(o.variant, [&]<class Fluid>() { run<Fluid>(o); });
