@@ -156,3 +156,30 @@ TEMPLATE_TEST_CASE("PPE solver: zero source gives zero pressure; bad input is re
   CHECK(s.solve(ones, wrong, {tolerance_for<T>(), 1000}).converged);
   CHECK(wrong.size() == A.rows());
 }
+
+TEST_CASE("Eigen-based PPE solvers run small systems on one Eigen thread and restore the setting",
+          "[ppe][threads]") {
+#if defined(_OPENMP)
+  const auto A = mps_system<double, 2, kernel::Wendland>({40, 40}, 3.1, 0.1, 5);  // ~2e4 nonzeros: serial
+  REQUIRE(A.nonZeros() < detail::serial_below_nonzeros);
+  const auto b = ppe_test::noisy_source<double>(static_cast<Index>(A.rows()), 3);
+  const int saved = parallel::max_threads();
+  parallel::set_threads(2);
+  for (int eigen_threads : {0, 3}) {  // 0: Eigen follows OpenMP (2); 3: a number the caller chose
+    Eigen::setNbThreads(eigen_threads);
+    const int before = Eigen::nbThreads();
+    ConjugateGradient<double, JacobiPreconditioner> s;
+    s.compute(A);
+    PpeVector<double> x = PpeVector<double>::Zero(A.rows());
+    CHECK(s.solve(b, x, {1e-8, 2000}).converged);
+    CHECK(Eigen::nbThreads() == before);
+    parallel::set_threads(1);  // "follow OpenMP" must still follow it after the solve
+    CHECK(Eigen::nbThreads() == (eigen_threads == 0 ? 1 : 3));
+    parallel::set_threads(2);
+  }
+  Eigen::setNbThreads(0);
+  parallel::set_threads(saved);
+#else
+  SUCCEED("no OpenMP: Eigen runs on one thread anyway");
+#endif
+}

@@ -12,8 +12,46 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <utility>
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 namespace demps::mps::detail {
+
+/// Eigen runs a row-major sparse product in an OpenMP region of its own (dynamic schedule) whenever the
+/// matrix has more than 20000 nonzeros, and the CG's other vector operations in one thread. Below
+/// serial_below_nonzeros a product takes tens of microseconds and the region costs more than the second
+/// thread saves. Measured on 2 idle threads (docs/results/mps.md, "The anchor"): the 2D anchor dam break
+/// (7e4 nonzeros) spends 0.244 s in the enhanced PPE over 200 steps with Eigen's parallel product and 0.214 s
+/// on one Eigen thread; the default sheetflow channel (~2e5 nonzeros) 0.68-0.69 s parallel against 0.70-0.74 s
+/// serial over 215 steps. Such small systems are solved with Eigen on one thread; the setting is restored
+/// afterwards.
+inline constexpr Eigen::Index serial_below_nonzeros = 1 << 17;
+
+class EigenThreadsFor {
+public:
+  explicit EigenThreadsFor(Eigen::Index nonzeros) {
+#if defined(_OPENMP)
+    if (nonzeros < serial_below_nonzeros && Eigen::nbThreads() > 1) {
+      saved_ = Eigen::nbThreads();
+      Eigen::setNbThreads(1);
+    }
+#else
+    (void)nonzeros;
+#endif
+  }
+  ~EigenThreadsFor() {
+#if defined(_OPENMP)
+    // 0 = follow OpenMP again (what Eigen does unless told a number); a number only if one had been set
+    if (saved_ > 0) Eigen::setNbThreads(saved_ == omp_get_max_threads() ? 0 : saved_);
+#endif
+  }
+  EigenThreadsFor(const EigenThreadsFor&) = delete;
+  EigenThreadsFor& operator=(const EigenThreadsFor&) = delete;
+
+private:
+  int saved_ = 0;
+};
 
 /// Runs solver (an Eigen IterativeSolverBase already compute()d on A). Counting: Eigen's loop does
 /// spmv_per_iteration products with A and as many preconditioner applications per iteration, one product and
@@ -33,6 +71,7 @@ PpeStats<T> run_eigen_iterative(EigenSolver& solver, const PpeMatrix<T>* A, cons
     return st;
   }
   solver.setTolerance(p.tolerance);
+  const EigenThreadsFor threads(A->nonZeros());
   constexpr int max_passes = 4;  // a restart that does not help twice in a row will not help a third time
   for (int pass = 0; pass < max_passes; ++pass) {
     solver.setMaxIterations(p.max_iterations - st.iterations);
