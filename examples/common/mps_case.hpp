@@ -10,6 +10,7 @@
 #include <demps/io/run_report.hpp>
 #include <demps/io/summary.hpp>
 #include <demps/io/vtu_series.hpp>
+#include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 #include <demps/mps/probe.hpp>
 #include <demps/mps/variants.hpp>
 #include <demps/scene/tank.hpp>
@@ -26,6 +27,7 @@ struct MpsFlags {
   double l0 = 0.01;
   double end_time = 1.0;
   std::string variant = "enhanced";
+  std::string ppe = "cg-jacobi";  // or amg (enhanced only)
   int threads = 0;
   bool vtk = false;
   double vtk_every = 0.05;
@@ -41,6 +43,8 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--l0", f.l0, "particle spacing [m]").greater_than(0.0).at_most(1.0);
   cli.add("--end-time", f.end_time, "simulated time [s]").greater_than(0.0).at_most(1e4);
   cli.add("--variant", f.variant, "fluid scheme").one_of({"standard", "standard-cm", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--ppe", f.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps; enhanced only)")
+      .one_of({"cg-jacobi", "amg"});
   cli.add("--threads", f.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", f.vtk, "write VTK particles (<out>/particles.pvd)");
   cli.add("--vtk-every", f.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
@@ -51,11 +55,19 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   add_checkpoint_flags(cli, f.checkpoint);
 }
 
-/// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension, double).
+/// The combinations add_mps_flags cannot refuse flag by flag; call after parsing, before any output.
+inline void validate(const MpsFlags& f) {
+  if (f.ppe == "amg" && f.variant != "enhanced")
+    throw InvalidParameter("--ppe", f.ppe, fmt::format("cg-jacobi with --variant {} (amg: enhanced only)", f.variant));
+}
+
+/// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension x PPE
+/// solver, double).
 template <class Fn>
 void dispatch_fluid(const MpsFlags& f, Fn&& fn) {
   auto by_dim = [&]<int D>() {
-    if (f.variant == "standard") fn.template operator()<mps::StandardFluid<D, double>>();
+    if (f.ppe == "amg") fn.template operator()<mps::EnhancedFluid<D, double, mps::AmgConjugateGradient<double>>>();
+    else if (f.variant == "standard") fn.template operator()<mps::StandardFluid<D, double>>();
     else if (f.variant == "standard-cm") fn.template operator()<mps::StandardCmFluid<D, double>>();
     else if (f.variant == "hl-hs-ecs") fn.template operator()<mps::HlHsEcsFluid<D, double>>();
     else if (f.variant == "hl-hs-ecs-ds") fn.template operator()<mps::HlHsEcsDsFluid<D, double>>();
@@ -160,6 +172,8 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
       .metric("ppe_residual_max", ppe.residual_max)
       .metric("ppe_spmv_mean", ppe.spmv_mean())
       .metric("ppe_failures", double(ppe.failures));
+  if constexpr (requires { fluid.ppe_solver().rebuilds(); })  // a solver that keeps a setup (AMG)
+    s.metric("ppe_setup_rebuilds", double(fluid.ppe_solver().rebuilds()));
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
       .parameter("ppe_solver", std::string(Fluid::ppe_solver_name));

@@ -166,6 +166,7 @@ int main(int argc, char** argv) {
     if (c.column_width < 4 * c.f.l0 || c.column_height < 4 * c.f.l0)
       throw InvalidParameter("--l0", fmt::format("{}", c.f.l0), "at most a quarter of the column size");
     for (const auto& s : c.probes) parse_point(s, c.f.dim);
+    examples::validate(c.f);
     parallel::set_threads(c.f.threads);
     std::filesystem::create_directories(c.f.out);
     examples::dispatch_fluid(c.f, [&]<class Fluid>() { run<Fluid>(c); });

@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     if (c.width < 4 * c.f.l0 || c.depth < 4 * c.f.l0)
       throw InvalidParameter("--width/--depth", fmt::format("{}/{}", c.width, c.depth), fmt::format(">= 4 l0 = {}", 4 * c.f.l0));
+    examples::validate(c.f);
     parallel::set_threads(c.f.threads);
     std::filesystem::create_directories(c.f.out);
     examples::dispatch_fluid(c.f, [&]<class Fluid>() { run<Fluid>(c); });
