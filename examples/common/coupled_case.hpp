@@ -2,6 +2,7 @@
 // What the DEM-MPS examples (settling, sheetflow) share: the fluid variant dispatch for the coupled solver,
 // the grain type with a fluid force, VTK output of fluid and grains, checkpoints and the closing summary.
 #include "common/checkpointing.hpp"
+#include "common/ppe_choice.hpp"
 
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
@@ -85,8 +86,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .metric("fluid_particles", double(s.fluid().particles().size()))
       .metric("grains", double(s.grains().size()))
       .metric("dem_steps", double(s.grains().steps()));
-  if constexpr (requires { s.fluid().ppe_solver().rebuilds(); })  // a solver that keeps a setup (AMG)
-    r.metric("ppe_setup_rebuilds", double(s.fluid().ppe_solver().rebuilds()));
+  add_ppe_setup_metric(r, s.fluid());
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))

@@ -2,6 +2,7 @@
 // What the MPS examples share: the common flags, the variant x dimension dispatch, VTK output of a fluid,
 // checkpoints and the closing summary. Each example keeps only its scene and its metrics.
 #include "common/checkpointing.hpp"
+#include "common/ppe_choice.hpp"
 
 #include <demps/core/parallel.hpp>
 #include <demps/core/timer.hpp>
@@ -10,7 +11,6 @@
 #include <demps/io/run_report.hpp>
 #include <demps/io/summary.hpp>
 #include <demps/io/vtu_series.hpp>
-#include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 #include <demps/mps/probe.hpp>
 #include <demps/mps/variants.hpp>
 #include <demps/scene/tank.hpp>
@@ -56,17 +56,14 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
 }
 
 /// The combinations add_mps_flags cannot refuse flag by flag; call after parsing, before any output.
-inline void validate(const MpsFlags& f) {
-  if (f.ppe == "amg" && f.variant != "enhanced")
-    throw InvalidParameter("--ppe", f.ppe, fmt::format("cg-jacobi with --variant {} (amg: enhanced only)", f.variant));
-}
+inline void validate(const MpsFlags& f) { check_ppe_choice(f.ppe, f.variant); }
 
 /// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension x PPE
 /// solver, double).
 template <class Fn>
 void dispatch_fluid(const MpsFlags& f, Fn&& fn) {
   auto by_dim = [&]<int D>() {
-    if (f.ppe == "amg") fn.template operator()<mps::EnhancedFluid<D, double, mps::AmgConjugateGradient<double>>>();
+    if (f.ppe == "amg") fn.template operator()<AmgEnhancedFluid<D>>();
     else if (f.variant == "standard") fn.template operator()<mps::StandardFluid<D, double>>();
     else if (f.variant == "standard-cm") fn.template operator()<mps::StandardCmFluid<D, double>>();
     else if (f.variant == "hl-hs-ecs") fn.template operator()<mps::HlHsEcsFluid<D, double>>();
@@ -172,8 +169,7 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
       .metric("ppe_residual_max", ppe.residual_max)
       .metric("ppe_spmv_mean", ppe.spmv_mean())
       .metric("ppe_failures", double(ppe.failures));
-  if constexpr (requires { fluid.ppe_solver().rebuilds(); })  // a solver that keeps a setup (AMG)
-    s.metric("ppe_setup_rebuilds", double(fluid.ppe_solver().rebuilds()));
+  add_ppe_setup_metric(s, fluid);
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
       .parameter("ppe_solver", std::string(Fluid::ppe_solver_name));

@@ -14,7 +14,6 @@
 #include <demps/io/cli.hpp>
 #include <demps/io/csv_writer.hpp>
 #include <demps/io/run_main.hpp>
-#include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -322,12 +321,11 @@ int main_impl(int argc, char** argv) {
   // The AMG pays at ~10^5 unknowns (CG+Jacobi: ~110 iterations per step there) and costs more than it saves
   // at the default channel's ~2000 (docs/results/sheetflow.md, "Paper scale").
   if (o.ppe == "auto") o.ppe = o.paper_scale && o.variant == "enhanced" ? "amg" : "cg-jacobi";
-  if (o.ppe == "amg" && o.variant != "enhanced")
-    throw InvalidParameter("--ppe", o.ppe, fmt::format("cg-jacobi with --variant {} (amg: enhanced only)", o.variant));
+  examples::check_ppe_choice(o.ppe, o.variant);
   parallel::set_threads(o.threads);
   std::filesystem::create_directories(o.out);
   if (o.ppe == "amg") {
-    run<mps::EnhancedFluid<3, double, mps::AmgConjugateGradient<double>>>(o);
+    run<examples::AmgEnhancedFluid<3>>(o);
   } else {
     examples::dispatch_coupled_fluid(o.variant, [&]<class Fluid>() { run<Fluid>(o); });
   }
