@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <demps/mps/time_step.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace demps::mps;
@@ -38,5 +39,31 @@ TEST_CASE("time step: the smallest limit binds and is reported", "[mps][time_ste
     const auto c = choose_time_step(lim, l0, 0.0, 0.0, 0.0);
     CHECK(c.dt == 1.0);
     CHECK(c.limit == StepLimit::user);
+  }
+}
+
+TEST_CASE("time step: landing on an end time takes no sliver of a step", "[mps][time_step]") {
+  const double dt = 1e-3;
+  CHECK(step_to_land(dt, 5e-2) == dt);
+  CHECK(step_to_land(dt, 1e-2) == dt);
+  CHECK(step_to_land(dt, 9.5e-3) == Approx(9.5e-3 / 10));  // the last steps share what remains
+  CHECK(step_to_land(dt, 1.5e-3) == Approx(0.75e-3));
+  CHECK(step_to_land(dt, 1e-3) == 1e-3);
+  CHECK(step_to_land(dt, 3e-4) == 3e-4);  // only a remaining interval shorter than dt gives a short step
+  // Walk to the end from every offset: the run lands exactly and no step is below 0.9 dt.
+  for (int k = 0; k < 200; ++k) {
+    const double end = 0.05 + 1e-3 * k / 199.0;
+    double t = 0, shortest = dt;
+    int steps = 0;
+    while (t < end * (1 - 1e-12)) {
+      const double h = step_to_land(dt, end - t);
+      CHECK(h <= dt * (1 + 1e-9));
+      shortest = std::min(shortest, h);
+      t += h;
+      ++steps;
+    }
+    CHECK(t == Approx(end).epsilon(1e-12));
+    CHECK(shortest >= 0.9 * dt * (1 - 1e-9));
+    CHECK(steps == int(std::ceil(end / dt - 1e-9)));  // no extra step
   }
 }

@@ -228,7 +228,7 @@ public:
     last_dt_ = last_dt;
     last_limit_ = StepLimit(limit);
     ppe_run_ = run;
-    forced_dt_ = T(0);
+    remaining_ = T(0);
     initialized_ = false;
     if (initialized) {
       cells_.build(std::span<const VecT>(x_built_), neighbor::FullList{}, list_);
@@ -409,15 +409,16 @@ public:
     return dt;
   }
 
-  /// Steps until time() >= t_end (the last step is shortened to land on t_end). f(*this) after each step.
+  /// Steps until time() >= t_end, landing on t_end without a sliver of a last step (step_to_land: the last
+  /// two steps are at least half the allowed dt). f(*this) after each step.
   template <class F>
   void run_until(T t_end, F&& after_step) {
     while (time_ < t_end * (T(1) - T(1e-12))) {
-      forced_dt_ = t_end - time_;
+      remaining_ = t_end - time_;
       step();
       after_step(*this);
     }
-    forced_dt_ = T(0);
+    remaining_ = T(0);
   }
 
   const neighbor::NeighborList& neighbors() const noexcept { return list_; }
@@ -471,7 +472,7 @@ private:
     const auto c = choose_time_step(TimeStepLimits<T>{courant_, T(0.125), params_.dt_max}, params_.l0, umax, numax,
                                     T(params_.gravity.norm()));
     last_limit_ = c.limit;
-    last_dt_ = (forced_dt_ > T(0) && forced_dt_ < c.dt) ? forced_dt_ : c.dt;
+    last_dt_ = remaining_ > T(0) ? step_to_land(c.dt, remaining_) : c.dt;
     return last_dt_;
   }
 
@@ -541,7 +542,7 @@ private:
   PpeStats<T> last_ppe_{};
   PpeRunStats ppe_run_{};
   FluidTimings timings_{};
-  T courant_ = T(0.2), time_ = T(0), last_dt_ = T(0), forced_dt_ = T(0);
+  T courant_ = T(0.2), time_ = T(0), last_dt_ = T(0), remaining_ = T(0);
   StepLimit last_limit_ = StepLimit::user;
   long step_ = 0;
   bool initialized_ = false;

@@ -4,6 +4,12 @@
 // c_force sqrt(l0 / |a|) (a = gravity: a particle starting at rest moves at most c_force^2 l0 / 2 in a step,
 // the force criterion of particle methods), and the user maximum.
 // demps never runs a step above these limits: it reduces dt (documented in docs/theory/mps.md).
+// Landing on an end time (step_to_land): the last few steps share what remains equally, so none is shorter
+// than 0.9 of the chosen dt (unless the whole remaining interval is shorter than one step). A sliver of a
+// last step is not harmless: the PPE source of the velocity divergence already in u^k is divided by dt, so
+// the pressure of a 3.5e-6 s last step after 1 ms steps was 18 rho g H in the 2D hydrostatic tank at
+// l0 = 16 mm, and its velocity kick raised the rms fluid speed from 0.021 to 0.050 m/s (the "16 mm pressure
+// event" of docs/results/mps.md). Halving the last two steps instead still gave a 6 % pressure jump there.
 #include "demps/core/types.hpp"
 
 #include <algorithm>
@@ -46,6 +52,20 @@ StepChoice<T> choose_time_step(const TimeStepLimits<T>& lim, T l0, T u_max, T nu
     if (dv < c.dt) c = {dv, StepLimit::viscous};
   }
   return c;
+}
+
+/// Steps over which step_to_land spreads the remainder: the shortest landing step is (1 - 1/landing_steps) dt.
+inline constexpr int landing_steps = 10;
+
+/// The step to take with `remaining` time left to an end time when the limits allow `dt`: dt while
+/// landing_steps or more steps remain, else remaining / n with n = ceil(remaining / dt), an equal share of
+/// what is left (file comment). n is rounded down when remaining is within 1e-9 of n - 1 steps, so that an
+/// end time on a multiple of dt is not missed by round-off: the step may then exceed dt by that 1e-9.
+template <Scalar T>
+T step_to_land(T dt, T remaining) {
+  if (remaining >= T(landing_steps) * dt) return dt;
+  const T n = std::max(T(1), std::ceil(remaining / dt * (T(1) - T(1e-9))));
+  return remaining / n;
 }
 
 }  // namespace demps::mps
