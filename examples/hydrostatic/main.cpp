@@ -3,7 +3,10 @@
 //   hydrostatic --out out/hydrostatic [--dim 2|3] [--l0 0.012] [--variant enhanced] [--vtk]
 // Metrics (summary.json): bottom_pressure_rel_error (time mean over the second half of the run, at the wall
 // particle under the middle of the tank, against rho g H), pressure_noise_rel (its standard deviation /
-// rho g H), max_drift_l0 (largest fluid displacement / l0). Also probes.csv: t, p_bottom/(rho g H).
+// rho g H), max_drift_l0 (largest fluid displacement / l0), fluid_rms_speed (root-mean-square fluid
+// speed, time mean over the second half; water at rest should have none) and fluid_rms_speed_final.
+// --periodic-sides makes the horizontal axes periodic (a layer of water on a floor, no side walls): what
+// the side walls add to the noise. Also probes.csv: t, p_bottom/(rho g H), u_rms.
 //
 // Reference pressure: the Dirichlet condition p = 0 sits at the centres of the top fluid row, H - l0/2 for
 // a column of H/l0 rows, and the probe (first wall row) sits l0/2 below the bottom face, so the exact
@@ -23,6 +26,7 @@ namespace {
 struct Case {
   examples::MpsFlags f;
   double width = 0.48, depth = 0.48, g = 9.81;
+  bool periodic_sides = false;
 };
 
 template <class Fluid>
@@ -36,7 +40,8 @@ void run(const Case& c) {
   const auto p = examples::gravity_case_params<Fluid>(c.f, c.g, std::sqrt(2.0 * c.g * c.depth));
   V size = V::Constant(T(c.width));
   size[D - 1] = T(1.25 * c.depth);
-  const auto tank = examples::open_tank<Fluid>(size, p, T(c.depth));
+  auto tank = examples::open_tank<Fluid>(size, p, T(c.depth));
+  for (int a = 0; a + 1 < D; ++a) tank.periodic[std::size_t(a)] = c.periodic_sides;
   Fluid fluid(tank.domain(), p);
   scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
   V top = tank.hi;
@@ -53,46 +58,57 @@ void run(const Case& c) {
   std::vector<V> start(x0.size());
   for (std::size_t i = 0; i < x0.size(); ++i) start[std::size_t(fluid.particles().template get<field::Id>()[i])] = x0[i];
 
-  std::vector<double> t_series, p_series;
+  std::vector<double> t_series, p_series, u_series;
   double max_drift = 0, output_seconds = 0;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
     const auto& id = fl.particles().template get<field::Id>();
     const auto& pr = fl.particles().template get<field::Pressure>();
     const auto& x = fl.particles().template get<field::Position>();
     const auto& kind = fl.particles().template get<mps::field::Kind>();
+    const auto& u = fl.particles().template get<field::Velocity>();
+    double u2 = 0;
+    std::size_t nf = 0;
     for (std::size_t i = 0; i < id.size(); ++i) {
       if (id[i] == probe_id) {
         t_series.push_back(double(fl.time()));
         p_series.push_back(double(pr[i]) / rho_g_h);
       }
-      if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid))
+      if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) {
         max_drift = std::max(max_drift, double((x[i] - start[std::size_t(id[i])]).norm()) / double(l0));
+        u2 += double(u[i].squaredNorm());
+        ++nf;
+      }
     }
+    u_series.push_back(std::sqrt(u2 / double(std::max<std::size_t>(nf, 1))));
   });
-  double mean = 0, var = 0;
+  double mean = 0, var = 0, u_rms = 0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < t_series.size(); ++k)
     if (t_series[k] >= c.f.end_time / 2) {
       mean += p_series[k];
+      u_rms += u_series[k];
       ++n;
     }
+  u_rms /= double(std::max<std::size_t>(n, 1));
   mean /= double(std::max<std::size_t>(n, 1));
   for (std::size_t k = 0; k < t_series.size(); ++k)
     if (t_series[k] >= c.f.end_time / 2) var += (p_series[k] - mean) * (p_series[k] - mean);
   const double noise = std::sqrt(var / double(std::max<std::size_t>(n, 1)));
   {
     ScopedTimer t(output_seconds);
-    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H"}, t_series, p_series)
+    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H", "u_rms"}, t_series, p_series, u_series)
         .write(std::filesystem::path(c.f.out) / "probes.csv");
   }
   auto s = examples::mps_summary("hydrostatic", fluid, c.f, wall, output_seconds);
   s.metric("bottom_pressure_rel_error", std::abs(mean - 1.0))
       .metric("bottom_pressure_over_rho_g_H", mean)
       .metric("pressure_noise_rel", noise)
-      .metric("max_drift_l0", max_drift);
-  s.parameter("width", c.width).parameter("depth", c.depth);
-  std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, max drift %.3f l0 (%ld steps)\n",
-              Fluid::variant().c_str(), D, mean, noise, max_drift, fluid.steps());
+      .metric("max_drift_l0", max_drift)
+      .metric("fluid_rms_speed", u_rms)
+      .metric("fluid_rms_speed_final", u_series.empty() ? 0.0 : u_series.back());
+  s.parameter("width", c.width).parameter("depth", c.depth).parameter("periodic_sides", c.periodic_sides);
+  std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
+              Fluid::variant().c_str(), D, mean, noise, max_drift, u_rms, fluid.steps());
   io::finish_run(s, c.f.out);
 }
 }  // namespace
@@ -107,6 +123,7 @@ int main(int argc, char** argv) {
     examples::add_mps_flags(cli, c.f);
     cli.add("--width", c.width, "tank width [m]").greater_than(0.0).at_most(100.0);
     cli.add("--depth", c.depth, "water depth [m]").greater_than(0.0).at_most(100.0);
+    cli.add("--periodic-sides", c.periodic_sides, "horizontal axes periodic: no side walls");
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     if (c.width < 4 * c.f.l0 || c.depth < 4 * c.f.l0)
       throw InvalidParameter("--width/--depth", fmt::format("{}/{}", c.width, c.depth), fmt::format(">= 4 l0 = {}", 4 * c.f.l0));
