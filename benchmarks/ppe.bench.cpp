@@ -16,6 +16,7 @@
 #include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 #include <demps/mps/ppe_solvers/bicgstab.hpp>
 #include <demps/mps/ppe_solvers/conjugate_gradient.hpp>
+#include <demps/mps/ppe_solvers/fused_conjugate_gradient.hpp>
 
 #include <fmt/core.h>
 
@@ -123,6 +124,7 @@ void policies(const Options& o) {
                  "counted SpMV-eq | measured (setup+solve)/SpMV | measured solve/SpMV |\n");
       fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
       run_policy(ConjugateGradient<double, JacobiPreconditioner>{}, A, b, re, t);
+      run_policy(FusedConjugateGradient<double>{}, A, b, re, t);
       run_policy(ConjugateGradient<double, IncompleteCholesky>{}, A, b, re, t);
       run_policy(BiCGSTAB<double>{}, A, b, re, t);
       AmgParams every_step;

@@ -10,6 +10,7 @@
 #include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 #include <demps/mps/ppe_solvers/bicgstab.hpp>
 #include <demps/mps/ppe_solvers/conjugate_gradient.hpp>
+#include <demps/mps/ppe_solvers/fused_conjugate_gradient.hpp>
 
 #include <Eigen/SparseCholesky>
 #include <catch2/catch.hpp>
@@ -41,7 +42,7 @@ T tolerance_for() {
   (ConjugateGradient<double, JacobiPreconditioner>), (ConjugateGradient<float, JacobiPreconditioner>),        \
       (ConjugateGradient<double, IncompleteCholesky>), (ConjugateGradient<float, IncompleteCholesky>),         \
       (BiCGSTAB<double>), (BiCGSTAB<float>), (AmgConjugateGradient<double>), (AmgConjugateGradient<double, double>), \
-      (AmgConjugateGradient<float>)
+      (AmgConjugateGradient<float>), (FusedConjugateGradient<double>), (FusedConjugateGradient<float>)
 
 TEMPLATE_TEST_CASE("PPE solver reaches the tolerance on the true residual (2D and 3D, KO and Wendland)", "[ppe]",
                    DEMPS_PPE_POLICIES) {
@@ -182,4 +183,35 @@ TEST_CASE("Eigen-based PPE solvers run small systems on one Eigen thread and res
 #else
   SUCCEED("no OpenMP: Eigen runs on one thread anyway");
 #endif
+}
+
+TEST_CASE("fused CG: the iterations of Eigen's CG+Jacobi, and a second thread on a 2D-sized system", "[ppe][threads]") {
+  // A system of the anchor dam break's size (2D, ~2300 rows): below kernels::serial_below, where the other
+  // policies run serially, but above FusedConjugateGradient::parallel_from_rows.
+  const auto A = mps_system<double, 2, kernel::KoshizukaOka>({48, 48}, 2.1, 0.1, 5);
+  REQUIRE(A.rows() >= FusedConjugateGradient<double>::parallel_from_rows);
+  REQUIRE(A.rows() < kernels::serial_below);
+  const auto b = ppe_test::noisy_source<double>(static_cast<Index>(A.rows()), 3);
+  const int saved = parallel::max_threads();
+  auto run = [&](auto solver, int threads, int& iterations) {
+    parallel::set_threads(threads);
+    PpeVector<double> x = PpeVector<double>::Zero(A.rows());
+    solver.compute(A);
+    const auto st = solver.solve(b, x, {1e-8, 2000});
+    CHECK(st.converged);
+    iterations = st.iterations;
+    return x;
+  };
+  int it_eigen = 0, it1 = 0, it2 = 0, it2b = 0;
+  const PpeVector<double> xe = run(ConjugateGradient<double, JacobiPreconditioner>{}, 1, it_eigen);
+  const PpeVector<double> x1 = run(FusedConjugateGradient<double>{}, 1, it1);
+  const PpeVector<double> x2 = run(FusedConjugateGradient<double>{}, 2, it2);
+  const PpeVector<double> x2b = run(FusedConjugateGradient<double>{}, 2, it2b);
+  parallel::set_threads(saved);
+  // The same algorithm as Eigen's (preconditioned CG, Jacobi): the same count up to round-off.
+  CHECK(std::abs(it1 - it_eigen) <= 2);
+  CHECK(it2 == it2b);
+  CHECK((x2 - x2b).norm() == 0.0);  // bit-identical for a fixed thread count
+  CHECK((x1 - xe).norm() <= 1e-7 * xe.norm());
+  CHECK((x1 - x2).norm() <= 1e-7 * x1.norm());
 }

@@ -3,11 +3,14 @@
 #include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 #include <demps/mps/ppe_solvers/bicgstab.hpp>
 #include <demps/mps/ppe_solvers/conjugate_gradient.hpp>
+#include <demps/mps/ppe_solvers/fused_conjugate_gradient.hpp>
 
 namespace {
 using namespace demps::mps;
 
 static_assert(PpeSolver<ConjugateGradient<double, JacobiPreconditioner>>);
+static_assert(PpeSolver<FusedConjugateGradient<double>>);
+static_assert(PpeSolver<FusedConjugateGradient<float>>);
 static_assert(PpeSolver<ConjugateGradient<float, JacobiPreconditioner>>);
 static_assert(PpeSolver<ConjugateGradient<double, IncompleteCholesky>>);
 static_assert(PpeSolver<ConjugateGradient<float, IncompleteCholesky>>);

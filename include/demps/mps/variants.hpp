@@ -12,11 +12,15 @@
 #include "demps/kernel/wendland.hpp"
 #include "demps/mps/fluid.hpp"
 #include "demps/mps/ppe_solvers/conjugate_gradient.hpp"
+#include "demps/mps/ppe_solvers/fused_conjugate_gradient.hpp"
 
 namespace demps::mps {
 
+/// CG + Jacobi in one parallel region per solve (fused_conjugate_gradient.hpp): on the 2D anchor dam break it
+/// lets the standard variant gain from a second thread (Eigen's CG does not), and on the 120k-unknown anchor
+/// system it is as fast as Eigen's on one thread and 12 % faster on two (docs/results/ppe.md).
 template <Scalar T>
-using DefaultPpeSolver = ConjugateGradient<T, JacobiPreconditioner>;
+using DefaultPpeSolver = FusedConjugateGradient<T>;
 
 template <int D, Scalar T, class Solver = DefaultPpeSolver<T>>
 using StandardFluid = Fluid<D, T, kernel::KoshizukaOka, StandardLaplacian, StandardSource, NoErrorCompensation,
