@@ -30,6 +30,8 @@ struct Options {
   double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
   double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328, mu_pour = 0.1;
   double band_d = 3, vtk_every = 0.05;
+  double side_window_d = 1;  // height of eq. (24)'s counting window [d]
+  double side_fraction = 0;  // visible share of a grain's disc for it to count in eq. (24); 0 = its centre shows
   int threads = 0;
   std::uint64_t seed = 2024;
   bool paper_scale = false, vtk = false, quiet = false, lattice_bed = false;
@@ -135,7 +137,10 @@ void run(const Options& o) {
   diagnostics::ChannelSection<double> section;
   section.length = c.length;
   section.width = c.width;
-  diagnostics::GrainProfileAccumulator<3, double> grain_prof(bins, section);
+  diagnostics::SideViewParameters<double> side_view;
+  side_view.window = o.side_window_d * o.d;
+  side_view.min_visible_fraction = o.side_fraction;
+  diagnostics::GrainProfileAccumulator<3, double> grain_prof(bins, section, side_view);
   diagnostics::FluidProfileAccumulator<3, double> fluid_centre(
       bins, rho_l, diagnostics::SpanwiseBand<double>{0.5 * c.width - 1.5 * o.l0, 0.5 * c.width + 1.5 * o.l0});
   diagnostics::FluidProfileAccumulator<3, double> fluid_wall(bins, rho_l,
@@ -266,7 +271,8 @@ void run(const Options& o) {
   sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
       .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("restitution", o.restitution)
-      .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet)
+      .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("side_window_d", o.side_window_d)
+      .parameter("side_visible_fraction", o.side_fraction)
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
   std::printf("sheetflow: u_grain %.4f m/s (steady: %s, change %.3g), bed concentration %.3f; projected paper-scale "
@@ -298,6 +304,11 @@ int main_impl(int argc, char** argv) {
   cli.add("--pour-friction", o.mu_pour, "grain friction during the pour; lower packs denser (negative: --mu-deposit)").at_most(10.0);
   cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);
   cli.add("--friction-band", o.band_d, "depth of the friction interpolation band below the bed top [d]").greater_than(0.0).at_most(100.0);
+  cli.add("--side-window", o.side_window_d, "height of the side-view counting window of eq. (24) [d] (0: one bin, d/2)")
+      .at_least(0.0).at_most(100.0);
+  cli.add("--side-visible-fraction", o.side_fraction,
+          "eq. (24) counts a grain whose centre shows and at least this share of its disc (0: the centre alone)")
+      .at_least(0.0).at_most(1.0);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
           "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")

@@ -224,3 +224,44 @@ TEST_CASE("grain profile in float: same code, double accumulators, pi/6 on the l
     CHECK(row.collision_rate == Approx(1000).epsilon(1e-5));
   }
 }
+
+TEST_CASE("grain profile: the side-view window of eq. (24) averages the layers of a packing", "[diagnostics][grain_profile]") {
+  // Simple cubic packing of spacing d seen face on, bins of d/4: only one bin in four holds the centres of a
+  // layer, so per bin eq. (24) swings between 0 and 4^1.5 = 8 times the packing's value. A window of one
+  // diameter (four bins) holds one layer wherever it is centred: pi/(6 chi^1.5) in every interior bin.
+  const double d = 0.1, chi = 0.93;
+  const int layers = 6, n = 8;
+  const ChannelSection<double> sec{.x_lo = 0, .length = n * d, .width = n * d};
+  std::vector<V3> x, v;
+  std::vector<double> r;
+  for (int k = 0; k < layers; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        x.push_back(V3((i + 0.5) * d, (j + 0.5) * d, (k + 0.5) * d));
+        v.push_back(V3::Zero());
+        r.push_back(d / 2);
+      }
+  const std::size_t N = x.size();
+  const std::vector<V3> zero(N, V3::Zero());
+  const std::vector<std::uint8_t> fixed(N, 0);
+  const std::vector<std::int64_t> coll(N, 0);
+  const double expect = pi / (6 * std::pow(chi, 1.5));
+  SideViewParameters<double> bin_only, one_d;
+  one_d.window = d;
+  GrainProfileAccumulator<3, double> a(VerticalBins<double>(0, d / 4, 4 * layers), sec, bin_only);
+  GrainProfileAccumulator<3, double> b(VerticalBins<double>(0, d / 4, 4 * layers), sec, one_d);
+  a.add_sample(x, v, r, fixed, zero, zero, zero, coll, 0.1);
+  b.add_sample(x, v, r, fixed, zero, zero, zero, coll, 0.1);
+  const auto ra = a.rows(), rb = b.rows();
+  double amin = 1e9, amax = 0;
+  for (std::size_t k = 2; k + 2 < ra.size(); ++k) {  // away from the ends, where the window is clipped
+    amin = std::min(amin, double(ra[k].concentration_side));
+    amax = std::max(amax, double(ra[k].concentration_side));
+    CHECK(rb[k].concentration_side == Approx(expect).epsilon(1e-12));
+  }
+  CHECK(amin == 0.0);                                     // bins between the layers
+  CHECK(amax == Approx(8 * expect).epsilon(1e-12));       // a layer's bin, a quarter of the window
+  SideViewParameters<double> bad;
+  bad.window = -1;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("side_view.window"));
+}

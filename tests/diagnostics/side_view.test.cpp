@@ -197,3 +197,27 @@ TEST_CASE("non-finite grains are neither drawn nor visible; the others are unaff
   CHECK(vis[0] == 1);
   CHECK(vis[1] == 0);
 }
+
+TEST_CASE("the visible-fraction criterion: a grain more than the threshold covered is hidden", "[diagnostics][side_view]") {
+  // A grain one diameter behind a front grain, shifted along x by 0.6 d = 1.2 R: its centre shows, and the
+  // front disc covers the lens 2 R^2 acos(0.6) - 0.6 R * sqrt(4 - 1.44) R = 0.8946 R^2 of its disc, 28.5 %.
+  const std::vector<V3> x{V3(5 * d + 0.6 * d, 1.5 * d, 2 * d), V3(5 * d, 0.5 * d, 2 * d)};
+  const std::vector<double> r(2, R);
+  const double pixel = R / 10;
+  SideViewRaster<double> raster;
+  std::vector<std::uint8_t> vis(2);
+  const auto sec = section(10 * d);
+  raster.find_visible(sec, std::span<const V3>(x), std::span<const double>(r), pixel, std::span(vis), 0.5);
+  const double owned = double(raster.owned_cells(0)) / double(raster.drawn_cells(0));
+  CHECK(owned == Approx(1 - 0.8946 / pi).margin(0.02));
+  CHECK(double(raster.owned_cells(1)) == double(raster.drawn_cells(1)));  // the front grain is all its own
+  CHECK(vis[0] == 1);  // 71.5 % of it shows: at or above one half
+  CHECK(vis[1] == 1);
+  raster.find_visible(sec, std::span<const V3>(x), std::span<const double>(r), pixel, std::span(vis), 0.8);
+  CHECK(vis[0] == 0);  // below 80 %
+  CHECK(vis[1] == 1);
+  raster.find_visible(sec, std::span<const V3>(x), std::span<const double>(r), pixel, std::span(vis), 0.0);
+  CHECK(vis[0] == 1);  // the centre criterion alone
+  CHECK_THROWS_WITH(raster.find_visible(sec, std::span<const V3>(x), std::span<const double>(r), pixel, std::span(vis), 1.5),
+                    Catch::Contains("min_visible_fraction"));
+}

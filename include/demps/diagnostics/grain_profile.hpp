@@ -89,7 +89,7 @@ public:
     visible_.assign(n, 1);
     if constexpr (D == 3) {
       if (pixel_ == T(0) && n > 0) pixel_ = side_.pixel > T(0) ? side_.pixel : *std::min_element(radii.begin(), radii.end()) / T(4);
-      raster_.find_visible(section_, positions, radii, pixel_, std::span(visible_));
+      raster_.find_visible(section_, positions, radii, pixel_, std::span(visible_), side_.min_visible_fraction);
     }
 
     slab_.assign(acc_.size(), Acc(0));
@@ -141,7 +141,6 @@ public:
     const T nan = std::numeric_limits<T>::quiet_NaN();
     const Acc S = Acc(samples_);
     const Acc slab = Acc(bins_.dz()) * Acc(section_.template cross_section<D>());
-    const T window = bins_.dz() * section_.length;  // A of eq. (24)
     std::vector<Row> out;
     out.reserve(acc_.size());
     for (std::size_t k = 0; k < acc_.size(); ++k) {
@@ -170,15 +169,36 @@ public:
         r.concentration = T(b.volume / (S * slab));
         r.grains_mean = T(b.grains / S);
         r.visible_mean = T(b.visible / S);
-        r.concentration_side =
-            b.visible > 0 ? side_view_concentration<D>(T(b.visible_volume / b.visible), T(b.visible / S), window, side_.chi)
-                          : T(0);
+        r.concentration_side = side_concentration(k);
       } else {
         r.concentration = r.concentration_side = r.grains_mean = r.visible_mean = nan;
       }
       out.push_back(r);
     }
     return out;
+  }
+
+  /// Eq. (24) for bin k over the window of side_.window centred on it (the bin alone when the window is not
+  /// taller): k0 and V_p from the bins it covers, each weighted by the fraction of the bin inside the
+  /// window, and A = the covered height times the section length. Clipped at the ends of the bin range.
+  T side_concentration(std::size_t k) const {
+    const Acc S = Acc(samples_);
+    const Acc dz = Acc(bins_.dz());
+    const Acc half = std::max(Acc(side_.window), dz) / 2;
+    const Acc zc = Acc(bins_.centre(int(k)));
+    Acc visible = acc_[k].visible, volume = acc_[k].visible_volume, height = dz;
+    for (std::size_t j = 0; j < acc_.size() && Acc(side_.window) > dz; ++j) {
+      if (j == k) continue;
+      const Acc lo = Acc(bins_.centre(int(j))) - dz / 2;
+      const Acc overlap = std::min(lo + dz, zc + half) - std::max(lo, zc - half);
+      if (!(overlap > 0)) continue;
+      const Acc w = std::min(Acc(1), overlap / dz);
+      visible += w * acc_[j].visible;
+      volume += w * acc_[j].visible_volume;
+      height += w * dz;
+    }
+    if (!(visible > 0)) return T(0);
+    return side_view_concentration<D>(T(volume / visible), T(visible / S), T(height * Acc(section_.length)), side_.chi);
   }
 
   /// The CSV columns, in order; the first fourteen are the profile format the plotting scripts read.

@@ -32,10 +32,23 @@ struct SideViewParameters {
   T pixel = 0;
   /// The correction factor chi of eq. (24), in (0, 1]; the paper uses 0.93 (Larcher et al.: 0.91-0.93).
   T chi = T(0.93);
+  /// Height of the counting window of eq. (24) centred on each bin [m]; 0 (or less than the bin height) =
+  /// the bin itself. Bins thinner than a grain follow the layering of the bed: the count of visible
+  /// centres per area swings with the layers and eq. (24)'s power 3/2 amplifies the swing (C_s of 0.5-2.3
+  /// in the default sheetflow bed with bins of d/2). A window of about one grain diameter averages a layer
+  /// (grain_profile.hpp takes the partial bins at its ends by their overlap).
+  T window = 0;
+  /// A grain counts as visible when the raster cell of its centre is its own and at least this fraction of
+  /// its projected disc (cells) is its own, in [0, 1]. 0 = the centre criterion alone: a grain of the
+  /// second layer whose centre shows through a gap of the first counts. The paper counts "only the
+  /// particles not hidden by other surrounding particles"; 0.5 reads "hidden" as "more than half covered".
+  T min_visible_fraction = 0;
 
   void validate() const {
     check::non_negative("side_view.pixel", pixel);
     check::in_left_open("side_view.chi", chi, T(0), T(1));
+    check::non_negative("side_view.window", window);
+    check::in_closed("side_view.min_visible_fraction", min_visible_fraction, T(0), T(1));
   }
 };
 
@@ -61,11 +74,13 @@ public:
   /// Largest raster accepted (cells); a bigger one means a pixel far too small or a grain far away.
   static constexpr std::size_t max_cells = std::size_t(1) << 27;
 
-  /// visible[i] = 1 when grain i is seen from the side wall (the -y side), else 0. pixel = 0 picks the
-  /// smallest diameter / 8. Grains with a non-finite position, and (non-periodic section) grains whose
-  /// centre lies outside [x_lo, x_lo + length), are neither drawn nor visible.
+  /// visible[i] = 1 when grain i is seen from the side wall (the -y side), else 0: the cell of its centre is
+  /// its own and so is at least min_fraction of the cells of its disc. pixel = 0 picks the smallest
+  /// diameter / 8. Grains with a non-finite position, and (non-periodic section) grains whose centre lies
+  /// outside [x_lo, x_lo + length), are neither drawn nor visible.
   void find_visible(const ChannelSection<T>& section, std::span<const VecT> x, std::span<const T> radii, T pixel,
-                    std::span<std::uint8_t> visible) {
+                    std::span<std::uint8_t> visible, T min_fraction = T(0)) {
+    check::in_closed("side_view.min_visible_fraction", min_fraction, T(0), T(1));
     section.template validate<2>();  // x_lo and length; the raster does not need the width
     check::non_negative("side_view.pixel", pixel);
     detail::check_length("radii", radii.size(), "positions", x.size());
@@ -104,20 +119,32 @@ public:
     pz_ = pixel;
     depth_.assign(nx_ * nz_, std::numeric_limits<T>::infinity());
     owner_.assign(nx_ * nz_, Index(-1));
+    drawn_.assign(x.size(), 0);
 
     for (std::size_t i = 0; i < x.size(); ++i) {
       T s;
       if (!streamwise(section, x[i], s)) continue;
       draw(Index(i), s, x[i][2] - z_lo, x[i][1], radii[i], section.periodic_x);
     }
+    owned_.assign(x.size(), 0);
+    if (min_fraction > T(0))
+      for (const Index o : owner_)
+        if (o >= 0) ++owned_[std::size_t(o)];
     for (std::size_t i = 0; i < x.size(); ++i) {
       T s;
       if (!streamwise(section, x[i], s)) continue;
       const std::size_t cx = std::min(nx_ - 1, std::size_t(s / px_));
       const std::size_t cz = std::min(nz_ - 1, std::size_t(std::max(T(0), (x[i][2] - z_lo) / pz_)));
-      visible[i] = owner_[cz * nx_ + cx] == Index(i) ? 1 : 0;
+      const bool centre = owner_[cz * nx_ + cx] == Index(i);
+      const bool enough = !(min_fraction > T(0)) || T(owned_[i]) >= min_fraction * T(drawn_[i]);
+      visible[i] = centre && enough ? 1 : 0;
     }
   }
+
+  /// Cells of grain i's disc drawn in the last call, and how many of them it owns (the latter only counted
+  /// when min_fraction > 0).
+  std::size_t drawn_cells(std::size_t i) const { return drawn_.at(i); }
+  std::size_t owned_cells(std::size_t i) const { return owned_.at(i); }
 
   /// Raster of the last call: columns (along x), rows (along z), pixel width and height, owner per cell
   /// (row-major from the lowest row; -1 = background). For tests and pictures.
@@ -164,6 +191,7 @@ private:
         if (!(q > T(0))) continue;
         const T depth = y - std::sqrt(q);
         const std::size_t cell = std::size_t(iz) * nx_ + std::size_t(c);
+        ++drawn_[std::size_t(i)];
         if (depth < depth_[cell] || (depth == depth_[cell] && i < owner_[cell])) {
           depth_[cell] = depth;
           owner_[cell] = i;
@@ -176,14 +204,15 @@ private:
   T px_ = 0, pz_ = 0;
   std::vector<T> depth_;
   std::vector<Index> owner_;
+  std::vector<std::size_t> drawn_, owned_;
 };
 
 /// One snapshot's visibility flags (a fresh raster each call; accumulators keep theirs).
 template <Scalar T>
 std::vector<std::uint8_t> visible_from_side_wall(const ChannelSection<T>& section, std::span<const Vec<3, T>> positions,
-                                                 std::span<const T> radii, T pixel = T(0)) {
+                                                 std::span<const T> radii, T pixel = T(0), T min_fraction = T(0)) {
   std::vector<std::uint8_t> v(positions.size());
-  SideViewRaster<T>().find_visible(section, positions, radii, pixel, std::span(v));
+  SideViewRaster<T>().find_visible(section, positions, radii, pixel, std::span(v), min_fraction);
   return v;
 }
 
@@ -194,7 +223,7 @@ std::vector<T> side_view_concentration_profile(const VerticalBins<T>& bins, cons
                                                std::span<const Vec<3, T>> positions, std::span<const T> radii,
                                                const SideViewParameters<T>& params = {}) {
   params.validate();
-  const auto vis = visible_from_side_wall(section, positions, radii, params.pixel);
+  const auto vis = visible_from_side_wall(section, positions, radii, params.pixel, params.min_visible_fraction);
   std::vector<T> count(std::size_t(bins.count()), 0), volume(std::size_t(bins.count()), 0);
   for (std::size_t i = 0; i < positions.size(); ++i) {
     const int k = bins.bin_of(positions[i][2]);
