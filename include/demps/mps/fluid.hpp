@@ -37,6 +37,7 @@
 #include "demps/mps/time_step.hpp"
 #include "demps/neighbor/cell_list.hpp"
 #include "demps/neighbor/sort_by_cell.hpp"
+#include "demps/neighbor/verlet_skin.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -135,6 +136,8 @@ public:
 
   Solver& ppe_solver() noexcept { return solver_; }
   const Solver& ppe_solver() const noexcept { return solver_; }
+  /// Neighbour-list builds since construction or the last load_state (not saved in checkpoints).
+  long list_builds() const noexcept { return list_builds_; }
   std::size_t count(ParticleKind k) const {
     const auto& kind = particles_.template get<field::Kind>();
     return std::size_t(std::count(kind.begin(), kind.end(), std::uint8_t(k)));
@@ -442,20 +445,20 @@ private:
     const auto& x = particles_.template get<demps::field::Position>();
     with_step_context([&] { cells_.build(std::span<const VecT>(x), neighbor::FullList{}, list_); });
     x_built_ = x;
+    ++list_builds_;
   }
   /// The neighbour search reports a bad position without knowing the step; add it.
   template <class F>
   void with_step_context(F&& f) {
     demps::with_step_context(f, step_ + 1, double(time_), particles_.template get<demps::field::Id>());
   }
+  /// The skin test of neighbor/verlet_skin.hpp: fluid particles move, wall and dummy particles do not.
   bool needs_rebuild() const {
     const auto& x = particles_.template get<demps::field::Position>();
-    if (x_built_.size() != x.size()) return true;
-    const T half_skin = T(0.5) * params_.skin_over_l0 * params_.l0;
-    const T lim2 = half_skin * half_skin;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (box_.nearest_image(x[i] - x_built_[i]).squaredNorm() > lim2) return true;
-    return false;
+    const auto& kind = particles_.template get<field::Kind>();
+    return neighbor::skin_exceeded(box_, std::span<const VecT>(x), std::span<const VecT>(x_built_),
+                                   [&](std::size_t i) { return kind[i] == std::uint8_t(ParticleKind::Fluid); },
+                                   params_.skin_over_l0 * params_.l0);
   }
 
   T pick_dt() {
@@ -544,7 +547,7 @@ private:
   FluidTimings timings_{};
   T courant_ = T(0.2), time_ = T(0), last_dt_ = T(0), remaining_ = T(0);
   StepLimit last_limit_ = StepLimit::user;
-  long step_ = 0;
+  long step_ = 0, list_builds_ = 0;
   bool initialized_ = false;
 };
 

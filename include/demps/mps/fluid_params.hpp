@@ -21,7 +21,7 @@ struct FluidParams {
   T alpha_ds = T(0.8);      ///< DS constant (eq. 17); used when the DS policy is composed
   T courant = T(0);         ///< alpha_dt; 0 = 1 - alpha_ds with DS, 0.2 without
   T dt_max = T(1e-3);       ///< upper bound on dt [s]
-  T skin_over_l0 = T(0.3);  ///< neighbour-list skin; rebuild when a particle moved skin/2
+  T skin_over_l0 = T(0.3);  ///< neighbour-list skin (rebuild test: neighbor/verlet_skin.hpp)
   FreeSurfaceParams<T> surface{};
   bool clamp_negative_pressure = true;  ///< p = max(p, 0) after the solve (free-surface flows cannot pull)
   T bulk_modulus = T(0);    ///< weak compressibility in the PPE [Pa]; 0 = incompressible
