@@ -85,7 +85,8 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .metric("ppe_failures", double(ppe.failures))
       .metric("fluid_particles", double(s.fluid().particles().size()))
       .metric("grains", double(s.grains().size()))
-      .metric("dem_steps", double(s.grains().steps()));
+      .metric("dem_steps", double(s.grains().steps()))
+      .metric("fluid_list_builds", double(s.fluid().list_builds()));
   add_ppe_setup_metric(r, s.fluid());
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))

@@ -168,7 +168,8 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
       .metric("ppe_iterations_max", ppe.iterations_max)
       .metric("ppe_residual_max", ppe.residual_max)
       .metric("ppe_spmv_mean", ppe.spmv_mean())
-      .metric("ppe_failures", double(ppe.failures));
+      .metric("ppe_failures", double(ppe.failures))
+      .metric("fluid_list_builds", double(fluid.list_builds()));
   add_ppe_setup_metric(s, fluid);
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))

@@ -413,7 +413,7 @@ public:
   }
 
   /// Steps until time() >= t_end, landing on t_end without a sliver of a last step (step_to_land: the last
-  /// two steps are at least half the allowed dt). f(*this) after each step.
+  /// ten steps share what remains, none below 0.9 of the allowed dt). f(*this) after each step.
   template <class F>
   void run_until(T t_end, F&& after_step) {
     while (time_ < t_end * (T(1) - T(1e-12))) {
