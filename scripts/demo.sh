@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's first command: installs what is missing, builds in Release and runs the main example, the
-# 3D sheetflow of the paper in its small default channel (DEM-MPS, 8 s simulated: ~25 minutes on 2 cores;
+# 3D sheetflow of the paper in its small default channel (DEM-MPS, 8 s simulated: 7-9 minutes on 2 cores;
 # --end-time 2 for a quick look), then plots it.
 # Extra arguments go to the example, e.g. scripts/demo.sh --end-time 1 --vtk   or   --slope 7
 set -euo pipefail
