@@ -187,16 +187,17 @@ public:
     const Acc half = std::max(Acc(side_.window), dz) / 2;
     const Acc zc = Acc(bins_.centre(int(k)));
     Acc visible = acc_[k].visible, volume = acc_[k].visible_volume, height = dz;
-    for (std::size_t j = 0; j < acc_.size() && Acc(side_.window) > dz; ++j) {
-      if (j == k) continue;
-      const Acc lo = Acc(bins_.centre(int(j))) - dz / 2;
-      const Acc overlap = std::min(lo + dz, zc + half) - std::max(lo, zc - half);
-      if (!(overlap > 0)) continue;
-      const Acc w = std::min(Acc(1), overlap / dz);
-      visible += w * acc_[j].visible;
-      volume += w * acc_[j].visible_volume;
-      height += w * dz;
-    }
+    if (Acc(side_.window) > dz)  // the neighbouring bins the window reaches, by their overlap
+      for (std::size_t j = 0; j < acc_.size(); ++j) {
+        if (j == k) continue;
+        const Acc lo = Acc(bins_.centre(int(j))) - dz / 2;
+        const Acc overlap = std::min(lo + dz, zc + half) - std::max(lo, zc - half);
+        if (!(overlap > 0)) continue;
+        const Acc w = std::min(Acc(1), overlap / dz);
+        visible += w * acc_[j].visible;
+        volume += w * acc_[j].visible_volume;
+        height += w * dz;
+      }
     if (!(visible > 0)) return T(0);
     return side_view_concentration<D>(T(volume / visible), T(visible / S), T(height * Acc(section_.length)), side_.chi);
   }

@@ -18,7 +18,8 @@ namespace demps::mps {
 
 /// CG + Jacobi in one parallel region per solve (fused_conjugate_gradient.hpp): on the 2D anchor dam break it
 /// lets the standard variant gain from a second thread (Eigen's CG does not), and on the 120k-unknown anchor
-/// system it is as fast as Eigen's on one thread and 12 % faster on two (docs/results/ppe.md).
+/// system it is as fast as Eigen's on one thread and 23 % (re = 2.1 l0) / 9 % (3.1 l0) faster on two
+/// (docs/results/ppe.md, "The fused CG").
 template <Scalar T>
 using DefaultPpeSolver = FusedConjugateGradient<T>;
 
