@@ -7,6 +7,11 @@
 // speed, time mean over the second half; water at rest should have none) and fluid_rms_speed_final.
 // --periodic-sides makes the horizontal axes periodic (a layer of water on a floor, no side walls): what
 // the side walls add to the noise. Also probes.csv: t, p_bottom/(rho g H), u_rms.
+// The interior pressure line (mps/hydrostatic_line.hpp, second half, middle half of the width, rows off the
+// bottom and below the top two): interior_gradient_over_rho_g, interior_bottom_face_pressure_over_rho_g_H
+// (the line at z = 0 against the water's weight), surface_offset_l0 (where the line reaches p = 0, above
+// the mean top-row height surface_particle_height_l0) and probe_below_interior_line_l0 (the line at the
+// probe's height minus the probe, in rho g l0).
 //
 // Reference pressure: the Dirichlet condition p = 0 sits at the centres of the top fluid row, H - l0/2 for
 // a column of H/l0 rows, and the probe (first wall row) sits l0/2 below the bottom face, so the exact
@@ -15,6 +20,7 @@
 
 #include <demps/io/csv_writer.hpp>
 #include <demps/io/run_main.hpp>
+#include <demps/mps/hydrostatic_line.hpp>
 #include <demps/scene/tank.hpp>
 
 #include <cmath>
@@ -58,9 +64,16 @@ void run(const Case& c) {
   std::vector<V> start(x0.size());
   for (std::size_t i = 0; i < x0.size(); ++i) start[std::size_t(fluid.particles().template get<field::Id>()[i])] = x0[i];
 
+  // The interior pressure line: the middle half of the tank, off the bottom row and the top two rows (the
+  // second row carries the top row's one-sided gradient; docs/results/mps.md).
+  V band_lo = V::Constant(T(c.width / 4)), band_hi = V::Constant(T(3 * c.width / 4));
+  mps::HydrostaticLine<D, T> line(band_lo, band_hi, l0, T(1.5) * l0);
+  double probe_second_half = 0;
+  std::size_t probe_samples = 0;
   std::vector<double> t_series, p_series, u_series;
   double max_drift = 0, output_seconds = 0;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
+    if (double(fl.time()) >= c.f.end_time / 2) line.sample(fl);
     const auto& id = fl.particles().template get<field::Id>();
     const auto& pr = fl.particles().template get<field::Pressure>();
     const auto& x = fl.particles().template get<field::Position>();
@@ -72,6 +85,10 @@ void run(const Case& c) {
       if (id[i] == probe_id) {
         t_series.push_back(double(fl.time()));
         p_series.push_back(double(pr[i]) / rho_g_h);
+        if (double(fl.time()) >= c.f.end_time / 2) {
+          probe_second_half += double(pr[i]);
+          ++probe_samples;
+        }
       }
       if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) {
         max_drift = std::max(max_drift, double((x[i] - start[std::size_t(id[i])]).norm()) / double(l0));
@@ -106,6 +123,16 @@ void run(const Case& c) {
       .metric("max_drift_l0", max_drift)
       .metric("fluid_rms_speed", u_rms)
       .metric("fluid_rms_speed_final", u_series.empty() ? 0.0 : u_series.back());
+  // Where the probe's bias comes from (docs/results/mps.md): the interior line against rho g, the weight of
+  // the water at the bottom face z = 0, the top row, and the probe.
+  const double rho_g = double(p.density) * c.g;
+  s.metric("interior_gradient_over_rho_g", line.gradient() / rho_g)
+      .metric("interior_bottom_face_pressure_over_rho_g_H", line.pressure_at(0.0) / rho_g_h)
+      .metric("surface_offset_l0", (line.zero_height() - line.surface_particle_height()) / double(l0))
+      .metric("surface_particle_height_l0", line.surface_particle_height() / double(l0))
+      .metric("probe_below_interior_line_l0",
+              (line.pressure_at(-double(l0) / 2) - probe_second_half / double(std::max<std::size_t>(probe_samples, 1))) /
+                (rho_g * double(l0)));
   s.parameter("width", c.width).parameter("depth", c.depth).parameter("periodic_sides", c.periodic_sides);
   std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
               Fluid::variant().c_str(), D, mean, noise, max_drift, u_rms, fluid.steps());

@@ -5,7 +5,15 @@
 //   enhanced (stabilised GC)              mean 1.0112 (FAILS by 0.1 %),       noise 0.0098
 //   enhanced before the stabilised GC     mean 0.976,                          noise 0.098 (FAILED both)
 // In the 0.48 m tank of examples/hydrostatic (2 s) the enhanced variant meets both: 1.0027, noise 0.0021.
+//
+// The wall probe mixes the fluid's pressure with the wall row's own PPE equation (docs/results/mps.md, "Where
+// the wall probe's bias comes from"); the second check reads the fluid itself: the interior pressure line
+// (mps/hydrostatic_line.hpp) at the bottom face z = 0 against the weight of the water, rho g H.
+// Measured 2026-12-13: enhanced 0.9943 (gradient 1.0145 rho g, p = 0 at 0.42 l0 above the top row),
+// hl-hs-ecs-ds 1.0102 (FAILS by 0.02 %; gradient 1.0327 rho g, p = 0 at 0.40 l0).
 #include "../mps/tank_fixture.hpp"
+
+#include <demps/mps/hydrostatic_line.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -19,14 +27,24 @@ TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[val
   using F = TestType;
   test::Tank<F> tank(0.2, 0.1, 0.01);
   std::vector<double> series;
+  const double l0 = 0.01;
+  mps::HydrostaticLine<2, double> line(Vec<2, double>(0.05, 0), Vec<2, double>(0.15, 0), l0, 1.5 * l0);
   tank.fluid.run_until(1.0, [&](const F& f) {
-    if (f.time() > 0.5) series.push_back(tank.probe_pressure() / tank.rho_g_h);
+    if (f.time() > 0.5) {
+      series.push_back(tank.probe_pressure() / tank.rho_g_h);
+      line.sample(f);
+    }
   });
   const double mean = std::accumulate(series.begin(), series.end(), 0.0) / double(series.size());
   double var = 0;
   for (double s : series) var += (s - mean) * (s - mean);
   const double noise = std::sqrt(var / double(series.size()));
-  INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise);
+  const double interior = line.pressure_at(0.0) / tank.rho_g_h;
+  INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise << "; interior line at z = 0: "
+                    << interior << ", its gradient / (rho g) " << line.gradient() * 0.1 / tank.rho_g_h
+                    << ", p = 0 at " << (line.zero_height() - line.surface_particle_height()) / l0
+                    << " l0 above the top row");
   CHECK(mean == Approx(1.0).epsilon(0.01));
   CHECK(noise < 0.02);
+  CHECK(interior == Approx(1.0).epsilon(0.01));
 }
