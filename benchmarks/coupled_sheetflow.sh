@@ -5,14 +5,16 @@
 # projection, DEM, output) and the projected wall time of the paper-scale 30 s run; writes a CSV. The
 # paper-scale case runs with its default PPE solver (AMG) and again with CG+Jacobi (paper-cg).
 #   benchmarks/coupled_sheetflow.sh [build-dir] [out-dir]
-# Run it on an idle machine (OMP_WAIT_POLICY=passive is set: spinning threads distort a shared machine).
+# Run it on an idle machine. OMP_WAIT_POLICY defaults to active (spinning waits): on the idle machine the
+# default channel runs 1.3x faster than with passive, while the paper-scale steps are within the spread
+# (docs/results/sheetflow.md). Set OMP_WAIT_POLICY=passive on a shared machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 out=${2:-out/bench_coupled}
 cmake --build "$build" --target sheetflow >/dev/null
 mkdir -p "$out"
-export OMP_WAIT_POLICY=passive
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-active}
 run() {  # name threads args...
   local name=$1 threads=$2
   shift 2
