@@ -30,6 +30,7 @@ struct Options {
   double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
   double stiffness = 500, restitution = 0.7, mu_deposit = 0.383864, mu_sheet = 0.249328, mu_pour = 0.1;
   double band_d = 3, vtk_every = 0.05;
+  double dem_dt_ratio = 50;  // collision time / DEM step (GrainsParameters::dt_ratio)
   double side_window_d = 1;  // height of eq. (24)'s counting window [d]
   double side_fraction = 0;  // visible share of a grain's disc for it to count in eq. (24); 0 = its centre shows
   int threads = 0;
@@ -109,6 +110,7 @@ void run(const Options& o) {
   fp.dt_max = 0.2 * o.l0 / 0.5;
   typename Grains::Parameters gp;
   gp.gravity = gravity;
+  gp.dt_ratio = o.dem_dt_ratio;
   gp.initial_overlap = dem::InitialOverlap::relax;  // a bed poured for a short time may still be compressed
   Solver solver(tank.domain(), fp, gp, lp);
   auto& fluid = solver.fluid();
@@ -300,6 +302,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--settle-time", o.settle_time, "DEM-only settling of the poured bed [s]").greater_than(0.0).at_most(100.0);
   cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
   cli.add("--restitution", o.restitution, "grain restitution coefficient").greater_than(0.0).at_most(1.0);
+  cli.add("--dem-dt-ratio", o.dem_dt_ratio, "collision time / DEM step (sub-steps per collision)").at_least(10.0).at_most(1e5);
   cli.add("--mu-deposit", o.mu_deposit, "friction in the deposit (tan 21 deg)").at_least(0.0).at_most(10.0);
   cli.add("--pour-friction", o.mu_pour, "grain friction during the pour; lower packs denser (negative: --mu-deposit)").at_most(10.0);
   cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);
