@@ -7,20 +7,24 @@
 # default end time, 0.3 s, is just past it. A run that diverges leaves no summary.json; diverged.txt lists
 # every such run under out/sweep_dam_break with the last line of its log (the error).
 # One run at a time on one thread (the wall times are the x axis). VARIANTS and L0S override the lists.
+# A variant written NAME@OMEGA runs NAME with --source-relaxation OMEGA (standard, standard-cm only).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 end=${2:-0.3}
 out=out/sweep_dam_break
-variants=${VARIANTS:-standard-cm hl-hs-ecs hl-hs-ecs-ds enhanced}
+variants=${VARIANTS:-standard-cm standard-cm@0.2 hl-hs-ecs hl-hs-ecs-ds enhanced}
 l0s=${L0S:-0.0073 0.00365 0.001825}  # L/20, L/40, L/80
 mkdir -p "$out"
 for variant in $variants; do
   for l0 in $l0s; do
     dir="$out/${variant}_${l0}"
     rm -rf "$dir"
-    if "$build/examples/dam_break" --out "$dir" --variant "$variant" --l0 "$l0" --end-time "$end" \
-         --threads 1 --quiet > "$dir.log" 2>&1; then
+    name=${variant%@*}
+    relax=1
+    [[ "$variant" == *@* ]] && relax=${variant#*@}
+    if "$build/examples/dam_break" --out "$dir" --variant "$name" --source-relaxation "$relax" --l0 "$l0" \
+         --end-time "$end" --threads 1 --quiet > "$dir.log" 2>&1; then
       echo "$variant l0=$l0: $(head -1 "$dir.log")"
     else
       echo "diverged: $variant l0=$l0 ($(tail -1 "$dir.log"))"

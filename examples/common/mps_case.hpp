@@ -33,6 +33,7 @@ struct MpsFlags {
   double vtk_every = 0.05;
   double dt_max = 0;  // 0: the example's default
   double surface_beta = 0, surface_gamma = 0;  // 0: from the lattice
+  double source_relaxation = 1;  // omega of the standard source (standard, standard-cm only)
   bool quiet = false;
   CheckpointFlags checkpoint;
 };
@@ -51,12 +52,20 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--dt-max", f.dt_max, "upper bound on the time step [s] (0: the case's default)").at_least(0.0).at_most(1.0);
   cli.add("--surface-beta", f.surface_beta, "free surface if n < beta n0 (0: from the lattice)").at_least(0.0).less_than(1.0);
   cli.add("--surface-gamma", f.surface_gamma, "free surface if neighbour asymmetry > gamma (0: from the lattice)").at_least(0.0).at_most(100.0);
+  cli.add("--source-relaxation", f.source_relaxation,
+          "omega of the standard source -omega (n* - n0)/(n0 dt); standard, standard-cm only (the most used open MPS code: 0.2)")
+      .greater_than(0.0).at_most(1.0);
   cli.add("--quiet", f.quiet, "no progress line");
   add_checkpoint_flags(cli, f.checkpoint);
 }
 
 /// The combinations add_mps_flags cannot refuse flag by flag; call after parsing, before any output.
-inline void validate(const MpsFlags& f) { check_ppe_choice(f.ppe, f.variant); }
+inline void validate(const MpsFlags& f) {
+  check_ppe_choice(f.ppe, f.variant);
+  if (f.source_relaxation != 1.0 && f.variant != "standard" && f.variant != "standard-cm")
+    throw InvalidParameter("--source-relaxation", fmt::format("{}", f.source_relaxation),
+                           fmt::format("1 with --variant {} (its source has no relaxation; standard and standard-cm have)", f.variant));
+}
 
 /// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension x PPE
 /// solver, double).
@@ -87,6 +96,7 @@ typename Fluid::Params gravity_case_params(const MpsFlags& f, double g, double s
   p.dt_max = f.dt_max > 0 ? T(f.dt_max) : T(0.2 * f.l0 / speed_scale);
   p.surface.beta = T(f.surface_beta);
   p.surface.gamma = T(f.surface_gamma);
+  p.source_relaxation = T(f.source_relaxation);
   return p;
 }
 
@@ -154,6 +164,8 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
   io::RunSummary s;
   s.case_name = case_name;
   s.variant = Fluid::variant();
+  // a relaxed standard source is a different scheme for the work-precision plots (grouped by variant)
+  if (fluid.params().source_relaxation != 1) s.variant += fmt::format("(omega={})", double(fluid.params().source_relaxation));
   s.dim = Fluid::dim;
   s.particles = static_cast<std::int64_t>(fluid.particles().size());
   s.steps = fluid.steps();
@@ -173,7 +185,8 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
   add_ppe_setup_metric(s, fluid);
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
-      .parameter("ppe_solver", std::string(Fluid::ppe_solver_name));
+      .parameter("ppe_solver", std::string(Fluid::ppe_solver_name))
+      .parameter("source_relaxation", double(fluid.params().source_relaxation));
   return s;
 }
 

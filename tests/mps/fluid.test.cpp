@@ -58,6 +58,16 @@ TEST_CASE("fluid refuses bad parameters and bad particles before the first step"
   CHECK_THROWS_WITH(F(box, bad([](auto& q) { q.re_over_l0 = 0.5; })), Catch::Contains("re_over_l0"));
   CHECK_THROWS_WITH(F(box, bad([](auto& q) { q.gravity[1] = std::numeric_limits<double>::infinity(); })),
                     Catch::Contains("gravity"));
+  CHECK_THROWS_WITH(F(box, bad([](auto& q) { q.source_relaxation = 0; })), Catch::Contains("source_relaxation"));
+  // a relaxation only the standard source has: refused for HS by name, taken by the standard variant
+  CHECK_THROWS_WITH(F(box, bad([](auto& q) { q.source_relaxation = 0.2; })),
+                    Catch::Contains("source_relaxation") && Catch::Contains("HS source has no relaxation"));
+  using S = mps::StandardFluid<2, double>;
+  S::Params ps;
+  ps.l0 = 0.02;
+  ps.re_over_l0 = 2.1;
+  ps.source_relaxation = 0.2;
+  CHECK_NOTHROW(S(box, ps));
   F empty(box, p);
   CHECK_THROWS_WITH(empty.initialize(), Catch::Contains("fluid particles"));
   F outside(box, p);

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace demps;
 
 TEMPLATE_TEST_CASE_SIG("HS source is the exact divergence of a linear velocity field on the lattice",
@@ -50,6 +52,20 @@ TEST_CASE("number density on the lattice interior equals n0; standard source fol
   const mps::StandardSource<3, double> st(ref);
   CHECK(st.source({ref.n0, 0.0}, dt) == 0.0);
   CHECK(st.source({1.01 * ref.n0, 0.0}, dt) == Approx(-0.01 / dt));
+}
+
+TEST_CASE("standard source relaxation: omega scales the deviation term; outside (0, 1] is refused",
+          "[mps][source]") {
+  kernel::LatticeReference<double> ref{10.0, 1.0, 10.0, 12, 20.0, 30.0, 20.0};
+  const double dt = 2e-3;
+  const mps::StandardSource<2, double> full(ref), relaxed(ref, mps::SourceParams<double>{0.2});
+  CHECK(full.relaxation() == 1.0);
+  CHECK(relaxed.relaxation() == 0.2);
+  CHECK(relaxed.source({10.1, 0.0}, dt) == Approx(-0.2 * 0.01 / dt));
+  CHECK(relaxed.source({10.1, 0.0}, dt) == Approx(0.2 * full.source({10.1, 0.0}, dt)));
+  for (double bad : {0.0, -0.5, 1.5, std::nan("")})
+    CHECK_THROWS_WITH((mps::StandardSource<2, double>(ref, mps::SourceParams<double>{bad})),
+                      Catch::Contains("source_relaxation") && Catch::Contains("(0, 1]"));
 }
 
 TEST_CASE("ECS adds pressure where the particle is over-dense or compressing", "[mps][source][ecs]") {

@@ -94,7 +94,7 @@ public:
         kernel_(params.l0 * params.re_over_l0),
         ref_(kernel::lattice_reference(kernel_, params.l0)),
         laplacian_(ref_),
-        source_(ref_),
+        source_(make_source(ref_, params)),
         compensation_(ref_),
         gradient_(ref_),
         stabilization_(StabilizationParams<T>{params.alpha_ds, params.l0}),
@@ -453,6 +453,19 @@ private:
     demps::with_step_context(f, step_ + 1, double(time_), particles_.template get<demps::field::Id>());
   }
   /// The skin test of neighbor/verlet_skin.hpp: fluid particles move, wall and dummy particles do not.
+  /// The source with its runtime parameters when it takes them; a relaxation other than 1 for a source that
+  /// has none is refused, naming the source (it would otherwise be ignored without a word).
+  static Source make_source(const kernel::LatticeReference<T>& ref, const Params& p) {
+    if constexpr (std::constructible_from<Source, const kernel::LatticeReference<T>&, const SourceParams<T>&>) {
+      return Source(ref, SourceParams<T>{p.source_relaxation});
+    } else {
+      if (p.source_relaxation != T(1))
+        throw InvalidParameter("source_relaxation", fmt::format("{}", p.source_relaxation),
+                               fmt::format("1 (the {} source has no relaxation)", Source::name));
+      return Source(ref);
+    }
+  }
+
   bool needs_rebuild() const {
     const auto& x = particles_.template get<demps::field::Position>();
     const auto& kind = particles_.template get<field::Kind>();

@@ -20,6 +20,7 @@ struct FluidParams {
   Vec<D, T> gravity = Vec<D, T>::Zero();  ///< gravity vector [m/s2]; any direction (inclined channels)
   T alpha_ds = T(0.8);      ///< DS constant (eq. 17); used when the DS policy is composed
   T courant = T(0);         ///< alpha_dt; 0 = 1 - alpha_ds with DS, 0.2 without
+  T source_relaxation = T(1);  ///< omega of the standard source (source.hpp), (0, 1]; other sources need 1
   T dt_max = T(1e-3);       ///< upper bound on dt [s]
   T skin_over_l0 = T(0.3);  ///< neighbour-list skin (rebuild test: neighbor/verlet_skin.hpp)
   FreeSurfaceParams<T> surface{};
@@ -36,6 +37,7 @@ struct FluidParams {
     for (int a = 0; a < D; ++a) check::finite("gravity", gravity[a]);
     check::in_left_open("alpha_ds", alpha_ds, T(0), T(1));
     if (courant != T(0)) check::in_left_open("courant", courant, T(0), T(1));
+    check::in_left_open("source_relaxation", source_relaxation, T(0), T(1));
     check::positive("dt_max", dt_max);
     check::in_closed("skin_over_l0", skin_over_l0, T(0), T(2));
     surface.validate();

@@ -5,7 +5,9 @@
 // symmetric when the density varies per particle):
 //     sum_j L_ij (p_j - p_i) = (rho_i / dt) s_i ,   s_i = source - S_ECS
 // with s_i in 1/s. Sources (all at the predicted positions r* and velocities u*):
-//   Standard (Koshizuka & Oka 1996):  s_i = -(1/dt) (n*_i - n0) / n0
+//   Standard (Koshizuka & Oka 1996):  s_i = -(omega/dt) (n*_i - n0) / n0, omega = 1 in the original. A
+//     relaxation omega < 1 (SourceParams::relaxation) is what the most used open MPS code runs with (0.2);
+//     it keeps the standard variant's dam break alive at L/40 and L/80 (docs/results/mps.md).
 //   HS (Khayyer & Gotoh 2009, eq. 13): s_i = (1/n0) (Dn/Dt)^c_i = -(1/n0) sum (w'/r) r_ij . u*_ij
 // Both make a compressed neighbourhood (n* > n0, or Dn/Dt > 0) raise the pressure.
 // Normalisation: (1/n0) Dn/Dt approximates -div u only up to the lattice factor sum(-w' r)/(D n0) (1.86 in
@@ -15,6 +17,7 @@
 // ECS (Khayyer & Gotoh 2011, eq. 11), with n^k and (Dn/Dt)^k of the start of the step:
 //   S_ECS = |(n^k - n0)/n0| (1/n0)(Dn/Dt)^k + |(dt/n0)(Dn/Dt)^k| (1/dt)(n^k - n0)/n0
 // subtracted from the source, so an over-dense or compressing particle gets extra pressure.
+#include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
 #include "demps/kernel/lattice_reference.hpp"
 
@@ -22,6 +25,13 @@
 #include <concepts>
 
 namespace demps::mps {
+
+/// Runtime parameters of a source scheme. Only a scheme constructible from (reference, SourceParams) reads
+/// them; the fluid refuses a relaxation other than 1 for any other scheme (fluid.hpp).
+template <Scalar T>
+struct SourceParams {
+  T relaxation = T(1);  ///< omega of the standard source, in (0, 1]
+};
 
 /// What a source scheme sees of particle i.
 template <Scalar T>
@@ -43,11 +53,15 @@ class StandardSource {
 public:
   static constexpr const char* name = "standard";
   static constexpr bool needs_rate = false;
-  explicit StandardSource(const kernel::LatticeReference<T>& ref) : n0_(ref.n0) {}
-  T source(SourceInputs<T> in, T dt) const noexcept { return -(in.n_star - n0_) / (n0_ * dt); }
+  explicit StandardSource(const kernel::LatticeReference<T>& ref, const SourceParams<T>& p = {})
+      : n0_(ref.n0), relaxation_(p.relaxation) {
+    check::in_left_open("source_relaxation", p.relaxation, T(0), T(1));
+  }
+  T relaxation() const noexcept { return relaxation_; }
+  T source(SourceInputs<T> in, T dt) const noexcept { return -relaxation_ * (in.n_star - n0_) / (n0_ * dt); }
 
 private:
-  T n0_;
+  T n0_, relaxation_;
 };
 
 template <int D, Scalar T>
