@@ -311,9 +311,11 @@ public:
 
     {
       ScopedTimer t(timings_.prediction);
-      if constexpr (Compensation::active)  // ECS needs the state at the start of the step
-        number_density_and_rate(kernel_, view(), std::span<const VecT>(u), std::span<T>(n_k_), std::span<T>(rate_k_));
       // Prediction: viscosity through the chosen Laplacian (no-slip: fixed particles have u = 0), gravity.
+      // ECS needs n^k and (Dn/Dt)^k at the start of the step on every row that carries pressure; they read
+      // the same pairs as the viscous term, so one traversal gives all three (separate sums in the same
+      // order: bit-identical to number_density_and_rate followed by the viscous pass, checked on the 2D
+      // and 3D dam break when the two passes were fused).
       const T re = kernel_.radius();
       const auto v = view();
 #if defined(_OPENMP)
@@ -321,15 +323,30 @@ public:
 #endif
       for (std::ptrdiff_t ii = 0; ii < Ns; ++ii) {
         const auto i = std::size_t(ii);
-        if (kind[i] != std::uint8_t(ParticleKind::Fluid)) {
+        const bool fluid = kind[i] == std::uint8_t(ParticleKind::Fluid);
+        const bool viscous = fluid && mu[i] > T(0);
+        const bool ecs_row = Compensation::active && kind[i] != std::uint8_t(ParticleKind::Dummy);
+        T n_sum = 0, rate_sum = 0;
+        VecT lap = VecT::Zero();
+        if (viscous || ecs_row) {
+          const VecT ui = u[i];
+          v.for_each_neighbor(i, re, [&](std::size_t j, const VecT& d, T r) {
+            const VecT du = u[j] - ui;
+            if constexpr (Compensation::active) {
+              n_sum += kernel_.w(r);
+              rate_sum += kernel_.dw(r) / r * d.dot(du);
+            }
+            if (viscous) lap += laplacian_.coefficient(kernel_, r) * du;
+          });
+        }
+        if constexpr (Compensation::active) {
+          n_k_[i] = n_sum;
+          rate_k_[i] = rate_sum;
+        }
+        if (!fluid) {
           u_star_[i] = u[i];
           continue;
         }
-        VecT lap = VecT::Zero();
-        if (mu[i] > T(0))
-          v.for_each_neighbor(i, re, [&](std::size_t j, const VecT&, T r) {
-            lap += laplacian_.coefficient(kernel_, r) * (u[j] - u[i]);
-          });
         VecT a = (mu[i] / rho[i]) * lap + params_.gravity;
         if (external_acceleration) a += (*external_acceleration)[std::size_t(id[i])];
         u_star_[i] = u[i] + dt * a;
