@@ -4,6 +4,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <vector>
+
 using namespace demps;
 
 TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (3)-(5)", "[coupling][volume_fraction]") {
@@ -90,6 +93,46 @@ TEST_CASE("a grain resting on the floor feels only the buoyancy", "[coupling][vo
   INFO("overlap " << overlap << " m, last fluid force " << last << " N");
   CHECK(overlap == Approx((submerged_weight + buoyancy - last) / 1e3).epsilon(0.05));
   CHECK(gs.get<dem::field::Velocity>()[0].norm() < 1e-3);
+}
+
+TEST_CASE("3D: grains resting on the floor and on each other in still water feel only the buoyancy",
+          "[coupling][volume_fraction]") {
+  // The paper's sizes (d = l0 = 3.5 mm, s = 1.54) and fluid (enhanced): a 4 x 4 layer on the floor, off the
+  // tank's centre lines, and a 3 x 3 layer in its hollows, resting on the grains below. Each grain's fluid
+  // force, averaged over the last two thirds of 1 s, must be Archimedes' buoyancy alone. Measured
+  // 2026-12-13: vertical 0.996-1.002 x buoyancy, horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
+  using Tank = test::CoupledTank<3, coupling::VolumeFraction, dem::LockedRotation, dem::FluidForcing,
+                                 mps::EnhancedFluid<3, double>>;
+  const double l0 = 0.0035, w = 10 * l0, r = l0 / 2, d = 2 * r, s = 1.54;
+  Tank c(l0, w, w);
+  int grains = 0;
+  for (int layer = 0; layer < 2; ++layer)
+    for (int a = 0; a < 4 - layer; ++a)
+      for (int b = 0; b < 4 - layer; ++b) {
+        const double gap = 1.0005 * d, off = 0.5 * layer * d;
+        c.solver.grains().add(Vec<3, double>(0.3 * w + off + a * gap, 0.3 * w + off + b * gap,
+                                             0.999 * r + layer * std::sqrt(0.5) * gap),
+                              r, s * 1000);
+        ++grains;
+      }
+  const double buoyancy = 1000 * 9.81 * 4.0 / 3.0 * 3.14159265358979 * r * r * r;
+  std::vector<Vec<3, double>> mean(std::size_t(grains), Vec<3, double>::Zero());
+  int n = 0;
+  c.solver.run_until(1.0, [&](const auto& sv) {
+    if (sv.time() < 1.0 / 3) return;  // after the water's start-up sinking (docs/results/sheetflow.md)
+    const auto& gs = sv.grains().storage();
+    const auto& f = gs.template get<dem::field::ExternalForce>();
+    const auto& id = gs.template get<demps::field::Id>();
+    for (std::size_t i = 0; i < f.size(); ++i) mean[std::size_t(id[i])] += f[i];
+    ++n;
+  });
+  for (int g = 0; g < grains; ++g) {
+    const Vec<3, double> m = mean[std::size_t(g)] / n;
+    INFO("grain " << g << " (layer " << (g < 16 ? 0 : 1) << "): mean fluid force / buoyancy (" << m[0] / buoyancy
+                  << ", " << m[1] / buoyancy << ", " << m[2] / buoyancy << ")");
+    CHECK(m[2] == Approx(buoyancy).epsilon(0.03));
+    CHECK(std::hypot(m[0], m[1]) < 0.02 * buoyancy);
+  }
 }
 
 TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocity", "[coupling][volume_fraction]") {
