@@ -469,7 +469,6 @@ private:
   void with_step_context(F&& f) {
     demps::with_step_context(f, step_ + 1, double(time_), particles_.template get<demps::field::Id>());
   }
-  /// The skin test of neighbor/verlet_skin.hpp: fluid particles move, wall and dummy particles do not.
   /// The source with its runtime parameters when it takes them; a relaxation other than 1 for a source that
   /// has none is refused, naming the source (it would otherwise be ignored without a word).
   static Source make_source(const kernel::LatticeReference<T>& ref, const Params& p) {
@@ -483,6 +482,7 @@ private:
     }
   }
 
+  /// The skin test of neighbor/verlet_skin.hpp: fluid particles move, wall and dummy particles do not.
   bool needs_rebuild() const {
     const auto& x = particles_.template get<demps::field::Position>();
     const auto& kind = particles_.template get<field::Kind>();
