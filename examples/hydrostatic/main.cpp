@@ -64,12 +64,7 @@ void run(const Case& c) {
   std::vector<V> start(x0.size());
   for (std::size_t i = 0; i < x0.size(); ++i) start[std::size_t(fluid.particles().template get<field::Id>()[i])] = x0[i];
 
-  // The interior pressure line: the middle half of the tank, off the bottom row and the top two rows (the
-  // second row carries the top row's one-sided gradient; docs/results/mps.md).
-  V band_lo = V::Constant(T(c.width / 4)), band_hi = V::Constant(T(3 * c.width / 4));
-  mps::HydrostaticLine<D, T> line(band_lo, band_hi, l0, T(1.5) * l0);
-  double probe_second_half = 0;
-  std::size_t probe_samples = 0;
+  auto line = mps::HydrostaticLine<D, T>::tank_interior(tank.lo, tank.hi, l0);  // its last axis is ignored
   std::vector<double> t_series, p_series, u_series;
   double max_drift = 0, output_seconds = 0;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
@@ -85,10 +80,6 @@ void run(const Case& c) {
       if (id[i] == probe_id) {
         t_series.push_back(double(fl.time()));
         p_series.push_back(double(pr[i]) / rho_g_h);
-        if (double(fl.time()) >= c.f.end_time / 2) {
-          probe_second_half += double(pr[i]);
-          ++probe_samples;
-        }
       }
       if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) {
         max_drift = std::max(max_drift, double((x[i] - start[std::size_t(id[i])]).norm()) / double(l0));
@@ -130,9 +121,7 @@ void run(const Case& c) {
       .metric("interior_bottom_face_pressure_over_rho_g_H", line.pressure_at(0.0) / rho_g_h)
       .metric("surface_offset_l0", (line.zero_height() - line.surface_particle_height()) / double(l0))
       .metric("surface_particle_height_l0", line.surface_particle_height() / double(l0))
-      .metric("probe_below_interior_line_l0",
-              (line.pressure_at(-double(l0) / 2) - probe_second_half / double(std::max<std::size_t>(probe_samples, 1))) /
-                (rho_g * double(l0)));
+      .metric("probe_below_interior_line_l0", (line.pressure_at(-double(l0) / 2) - mean * rho_g_h) / (rho_g * double(l0)));
   s.parameter("width", c.width).parameter("depth", c.depth).parameter("periodic_sides", c.periodic_sides);
   std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
               Fluid::variant().c_str(), D, mean, noise, max_drift, u_rms, fluid.steps());

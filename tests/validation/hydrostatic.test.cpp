@@ -25,10 +25,10 @@ using namespace demps;
 TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[validation][mps][hydrostatic]",
                    (mps::HlHsEcsDsFluid<2, double>), (mps::EnhancedFluid<2, double>)) {
   using F = TestType;
-  test::Tank<F> tank(0.2, 0.1, 0.01);
+  const double width = 0.2, water = 0.1, l0 = 0.01;
+  test::Tank<F> tank(width, water, l0);
   std::vector<double> series;
-  const double l0 = 0.01;
-  mps::HydrostaticLine<2, double> line(Vec<2, double>(0.05, 0), Vec<2, double>(0.15, 0), l0, 1.5 * l0);
+  auto line = mps::HydrostaticLine<2, double>::tank_interior(Vec<2, double>::Zero(), Vec<2, double>(width, 0), l0);
   tank.fluid.run_until(1.0, [&](const F& f) {
     if (f.time() > 0.5) {
       series.push_back(tank.probe_pressure() / tank.rho_g_h);
@@ -41,7 +41,7 @@ TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[val
   const double noise = std::sqrt(var / double(series.size()));
   const double interior = line.pressure_at(0.0) / tank.rho_g_h;
   INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise << "; interior line at z = 0: "
-                    << interior << ", its gradient / (rho g) " << line.gradient() * 0.1 / tank.rho_g_h
+                    << interior << ", its gradient / (rho g) " << line.gradient() * water / tank.rho_g_h
                     << ", p = 0 at " << (line.zero_height() - line.surface_particle_height()) / l0
                     << " l0 above the top row");
   CHECK(mean == Approx(1.0).epsilon(0.01));

@@ -33,6 +33,14 @@ public:
     check::non_negative("hydrostatic_line.below_top", below_top);
   }
 
+  /// The rule the hydrostatic tank uses (examples/hydrostatic, tests/validation/hydrostatic.test.cpp): the
+  /// middle half of the horizontal extent [lo, hi] of the water, off the bottom row (z >= l0) and more than
+  /// 1.5 l0 below the mean top row. The second row carries the top row's one-sided gradient, about twice
+  /// the hydrostatic step, so it is left out (docs/results/mps.md).
+  static HydrostaticLine tank_interior(const VecT& lo, const VecT& hi, T l0) {
+    return HydrostaticLine(lo + (hi - lo) / T(4), hi - (hi - lo) / T(4), l0, T(1.5) * l0);
+  }
+
   /// Adds one sample of the fluid's state. A sample with no free-surface particle in the band is skipped.
   template <class Fluid>
   void sample(const Fluid& f) {
