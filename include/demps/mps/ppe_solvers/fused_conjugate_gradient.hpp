@@ -99,7 +99,7 @@ public:
 
 private:
   using Acc = kernels::Accumulator<T>;
-  static constexpr int lanes = 4;  ///< interleaved partial sums of pass 2 (iterate)
+  static constexpr Index lanes = 4;  ///< interleaved partial sums of pass 2 (iterate)
   struct alignas(64) Slot {
     Acc a = 0, b = 0, c = 0;
   };
@@ -179,30 +179,23 @@ private:
       ++o.iterations;
       if (!(pq > Acc(0)) || !(rz > Acc(0))) break;  // breakdown: A not positive definite (or NaN)
       const T alpha = static_cast<T>(rz / pq);
-      // pass 2: x, r, r.r, r.z. The two sums run in `lanes` interleaved partial sums (row i into lane
-      // i % lanes, added in lane order at the end): a fixed order, so still deterministic, that the compiler
+      // pass 2: x, r, r.r, r.z. The two sums run in `lanes` interleaved partial sums (row lo + m into
+      // lane m % lanes, added in lane order at the end): a fixed order, so still deterministic, that the compiler
       // can keep in SIMD registers; one strict sequential sum per quantity could not be vectorised.
-      std::array<Acc, lanes> ra{}, rb{};
+      std::array<Acc, std::size_t(lanes)> ra{}, rb{};
+      const auto update = [&](Index k, Index l) {  // row k into lane l
+        x[k] += alpha * p_[k];
+        r_[k] -= alpha * q_[k];
+        ra[std::size_t(l)] += static_cast<Acc>(r_[k]) * r_[k];
+        rb[std::size_t(l)] += static_cast<Acc>(r_[k]) * (inv_diag_[k] * r_[k]);
+      };
       Index i = lo;
       for (; i + lanes <= hi; i += lanes)
-        for (int l = 0; l < lanes; ++l) {
-          const Index k = i + l;
-          x[k] += alpha * p_[k];
-          r_[k] -= alpha * q_[k];
-          ra[std::size_t(l)] += static_cast<Acc>(r_[k]) * r_[k];
-          rb[std::size_t(l)] += static_cast<Acc>(r_[k]) * (inv_diag_[k] * r_[k]);
-        }
-      for (int l = 0; i < hi; ++i, ++l) {
-        x[i] += alpha * p_[i];
-        r_[i] -= alpha * q_[i];
-        ra[std::size_t(l)] += static_cast<Acc>(r_[i]) * r_[i];
-        rb[std::size_t(l)] += static_cast<Acc>(r_[i]) * (inv_diag_[i] * r_[i]);
-      }
+        for (Index l = 0; l < lanes; ++l) update(i + l, l);
+      for (Index l = 0; i < hi; ++i, ++l) update(i, l);  // the last hi - i < lanes rows
       mine = Slot{};
-      for (int l = 0; l < lanes; ++l) {
-        mine.a += ra[std::size_t(l)];
-        mine.b += rb[std::size_t(l)];
-      }
+      for (const Acc v : ra) mine.a += v;
+      for (const Acc v : rb) mine.b += v;
       sum = exchange(s1, mine, t, nt);
       ++o.applications;
       o.rr = sum.a;
