@@ -3,10 +3,11 @@
 //   hydrostatic --out out/hydrostatic [--dim 2|3] [--l0 0.012] [--variant enhanced] [--vtk]
 // Metrics (summary.json): bottom_pressure_rel_error (time mean over the second half of the run, at the wall
 // particle under the middle of the tank, against rho g H), pressure_noise_rel (its standard deviation /
-// rho g H), max_drift_l0 (largest fluid displacement / l0), fluid_rms_speed (root-mean-square fluid
+// rho g H), face_pressure_over_rho_g_H and face_pressure_noise_rel (the same for the fluid's pressure
+// extrapolated to the middle of the bottom face, mps/face_probe.hpp: a sensor in the face), max_drift_l0 (largest fluid displacement / l0), fluid_rms_speed (root-mean-square fluid
 // speed, time mean over the second half; water at rest should have none) and fluid_rms_speed_final.
 // --periodic-sides makes the horizontal axes periodic (a layer of water on a floor, no side walls): what
-// the side walls add to the noise. Also probes.csv: t, p_bottom/(rho g H), u_rms.
+// the side walls add to the noise. Also probes.csv: t, p_bottom/(rho g H), u_rms, p_face/(rho g H).
 // The interior pressure line (mps/hydrostatic_line.hpp, second half, middle half of the width, rows off the
 // bottom and below the top two): interior_gradient_over_rho_g, interior_bottom_face_pressure_over_rho_g_H
 // (the line at z = 0 against the water's weight), surface_offset_l0 (where the line reaches p = 0, above
@@ -20,6 +21,7 @@
 
 #include <demps/io/csv_writer.hpp>
 #include <demps/io/run_main.hpp>
+#include <demps/mps/face_probe.hpp>
 #include <demps/mps/hydrostatic_line.hpp>
 #include <demps/scene/tank.hpp>
 
@@ -60,12 +62,17 @@ void run(const Case& c) {
   V centre = V::Constant(T(c.width / 2));
   centre[D - 1] = -l0 / 2;
   const std::int64_t probe_id = mps::nearest_wall_id(fluid, centre);
+  // The face sensor: the fluid's pressure extrapolated to the middle of the bottom face z = 0, where the water's
+  // weight is rho g H, from the fluid particles within the kernel radius re (mps/face_probe.hpp).
+  V face_point = centre;
+  face_point[D - 1] = 0;
+  const mps::FacePressureProbe<D, T> face(face_point, p.re_over_l0 * l0);
   const auto& x0 = fluid.particles().template get<field::Position>();
   std::vector<V> start(x0.size());
   for (std::size_t i = 0; i < x0.size(); ++i) start[std::size_t(fluid.particles().template get<field::Id>()[i])] = x0[i];
 
   auto line = mps::HydrostaticLine<D, T>::tank_interior(tank.lo, tank.hi, l0);  // its last axis is ignored
-  std::vector<double> t_series, p_series, u_series;
+  std::vector<double> t_series, p_series, u_series, face_series;
   double max_drift = 0, output_seconds = 0;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
     if (double(fl.time()) >= c.f.end_time / 2) line.sample(fl);
@@ -80,6 +87,7 @@ void run(const Case& c) {
       if (id[i] == probe_id) {
         t_series.push_back(double(fl.time()));
         p_series.push_back(double(pr[i]) / rho_g_h);
+        face_series.push_back(face.read(fl) / rho_g_h);
       }
       if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) {
         max_drift = std::max(max_drift, double((x[i] - start[std::size_t(id[i])]).norm()) / double(l0));
@@ -89,22 +97,26 @@ void run(const Case& c) {
     }
     u_series.push_back(std::sqrt(u2 / double(std::max<std::size_t>(nf, 1))));
   });
-  double mean = 0, var = 0, u_rms = 0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < t_series.size(); ++k)
-    if (t_series[k] >= c.f.end_time / 2) {
-      mean += p_series[k];
-      u_rms += u_series[k];
-      ++n;
-    }
-  u_rms /= double(std::max<std::size_t>(n, 1));
-  mean /= double(std::max<std::size_t>(n, 1));
-  for (std::size_t k = 0; k < t_series.size(); ++k)
-    if (t_series[k] >= c.f.end_time / 2) var += (p_series[k] - mean) * (p_series[k] - mean);
-  const double noise = std::sqrt(var / double(std::max<std::size_t>(n, 1)));
+  // time mean and standard deviation over the second half of the run
+  auto second_half = [&](const std::vector<double>& series) {
+    double sum = 0, sum2 = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < t_series.size(); ++k)
+      if (t_series[k] >= c.f.end_time / 2) {
+        sum += series[k];
+        ++n;
+      }
+    const double m = sum / double(std::max<std::size_t>(n, 1));
+    for (std::size_t k = 0; k < t_series.size(); ++k)
+      if (t_series[k] >= c.f.end_time / 2) sum2 += (series[k] - m) * (series[k] - m);
+    return std::pair{m, std::sqrt(sum2 / double(std::max<std::size_t>(n, 1)))};
+  };
+  const auto [mean, noise] = second_half(p_series);
+  const auto [face_mean, face_noise] = second_half(face_series);
+  const double u_rms = second_half(u_series).first;
   {
     ScopedTimer t(output_seconds);
-    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H", "u_rms"}, t_series, p_series, u_series)
+    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H", "u_rms", "p_face_over_rho_g_H"}, t_series, p_series, u_series, face_series)
         .write(std::filesystem::path(c.f.out) / "probes.csv");
   }
   auto s = examples::mps_summary("hydrostatic", fluid, c.f, wall, output_seconds);
@@ -113,7 +125,9 @@ void run(const Case& c) {
       .metric("pressure_noise_rel", noise)
       .metric("max_drift_l0", max_drift)
       .metric("fluid_rms_speed", u_rms)
-      .metric("fluid_rms_speed_final", u_series.empty() ? 0.0 : u_series.back());
+      .metric("fluid_rms_speed_final", u_series.empty() ? 0.0 : u_series.back())
+      .metric("face_pressure_over_rho_g_H", face_mean)
+      .metric("face_pressure_noise_rel", face_noise);
   // Where the probe's bias comes from (docs/results/mps.md): the interior line against rho g, the weight of
   // the water at the bottom face z = 0, the top row, and the probe.
   const double rho_g = double(p.density) * c.g;
@@ -123,8 +137,8 @@ void run(const Case& c) {
       .metric("surface_particle_height_l0", line.surface_particle_height() / double(l0))
       .metric("probe_below_interior_line_l0", (line.pressure_at(-double(l0) / 2) - mean * rho_g_h) / (rho_g * double(l0)));
   s.parameter("width", c.width).parameter("depth", c.depth).parameter("periodic_sides", c.periodic_sides);
-  std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
-              Fluid::variant().c_str(), D, mean, noise, max_drift, u_rms, fluid.steps());
+  std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, face %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
+              Fluid::variant().c_str(), D, mean, noise, face_mean, max_drift, u_rms, fluid.steps());
   io::finish_run(s, c.f.out);
 }
 }  // namespace

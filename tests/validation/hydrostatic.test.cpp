@@ -11,8 +11,14 @@
 // (mps/hydrostatic_line.hpp) at the bottom face z = 0 against the weight of the water, rho g H.
 // Measured 2026-12-13: enhanced 0.9943 (gradient 1.0145 rho g, p = 0 at 0.42 l0 above the top row),
 // hl-hs-ecs-ds 1.0102 (FAILS by 0.02 %; gradient 1.0327 rho g, p = 0 at 0.40 l0).
+// The third reads what a sensor in the bottom face would: the fluid's pressure extrapolated to the face
+// point by a plane through the fluid particles within re (mps/face_probe.hpp), independent of the wall
+// row's packing. Measured 2026-12-13: enhanced 0.9896 (FAILS by 0.04 %: the bottom row, compressed towards
+// the wall in the start-up, is in the fit), hl-hs-ecs-ds 1.0079. In the 0.48 m tank the enhanced face
+// sensor reads 0.998-1.000 (docs/results/mps.md).
 #include "../mps/tank_fixture.hpp"
 
+#include <demps/mps/face_probe.hpp>
 #include <demps/mps/hydrostatic_line.hpp>
 
 #include <catch2/catch.hpp>
@@ -27,11 +33,13 @@ TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[val
   using F = TestType;
   const double width = 0.2, water = 0.1, l0 = 0.01;
   test::Tank<F> tank(width, water, l0);
-  std::vector<double> series;
+  std::vector<double> series, face_series;
+  const mps::FacePressureProbe<2, double> face(Vec<2, double>(width / 2, 0), tank.fluid.params().re_over_l0 * l0);
   auto line = mps::HydrostaticLine<2, double>::tank_interior(Vec<2, double>::Zero(), Vec<2, double>(width, 0), l0);
   tank.fluid.run_until(1.0, [&](const F& f) {
     if (f.time() > 0.5) {
       series.push_back(tank.probe_pressure() / tank.rho_g_h);
+      face_series.push_back(face.read(f) / tank.rho_g_h);
       line.sample(f);
     }
   });
@@ -40,11 +48,13 @@ TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[val
   for (double s : series) var += (s - mean) * (s - mean);
   const double noise = std::sqrt(var / double(series.size()));
   const double interior = line.pressure_at(0.0) / tank.rho_g_h;
+  const double face_mean = std::accumulate(face_series.begin(), face_series.end(), 0.0) / double(face_series.size());
   INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise << "; interior line at z = 0: "
-                    << interior << ", its gradient / (rho g) " << line.gradient() * water / tank.rho_g_h
+                    << interior << "; face sensor " << face_mean << ", its gradient / (rho g) " << line.gradient() * water / tank.rho_g_h
                     << ", p = 0 at " << (line.zero_height() - line.surface_particle_height()) / l0
                     << " l0 above the top row");
   CHECK(mean == Approx(1.0).epsilon(0.01));
   CHECK(noise < 0.02);
   CHECK(interior == Approx(1.0).epsilon(0.01));
+  CHECK(face_mean == Approx(1.0).epsilon(0.01));
 }
