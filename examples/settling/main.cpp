@@ -11,9 +11,13 @@
 // the grain does not fall, the largest speed), reference_velocity, terminal_velocity_rel_error,
 // terminal_drift_rel (the change of the speed between the two halves of that window: small when settled),
 // max_displacement_d (largest displacement / d after the release, the neutral-buoyancy check),
+// max_displacement_from_fluid_d (the same relative to the mean displacement of the fluid particles that
+// started within 1.5 d of the release point: what the water around the grain did; NaN after a restart
+// past the release),
 // fluid_rms_speed_at_release (how still the water was). Also trajectory.csv.
 #include "common/coupled_case.hpp"
 
+#include <demps/diagnostics/tracer_cloud.hpp>
 #include <demps/io/cli.hpp>
 #include <demps/io/csv_writer.hpp>
 #include <demps/io/run_main.hpp>
@@ -21,6 +25,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 using namespace demps;
 
@@ -82,9 +87,12 @@ void run(const Options& o) {
   examples::Checkpointer checkpoints(o.checkpoint);
   const bool restarted = examples::restart_if_asked(o.checkpoint, solver);
   double fluid_rms_at_release = std::numeric_limits<double>::quiet_NaN();
+  // the fluid particles that started within 1.5 d of the release point (unknown after a restart past it)
+  std::optional<diagnostics::TracerCloud<3, T>> cloud;
   const auto release_if_due = [&](const Solver& s) {
     if (grains.size() > 0 || s.time() < T(o.settle_time) * (T(1) - T(1e-12))) return;
     grains.add(release, o.d / 2, o.s * rho_l);
+    cloud.emplace(s.fluid().particles(), s.fluid().box(), release, T(1.5) * o.d);
     const auto& fs = s.fluid().particles();
     const auto& u = fs.template get<field::Velocity>();
     const auto& kind = fs.template get<mps::field::Kind>();
@@ -101,7 +109,7 @@ void run(const Options& o) {
   po.quiet = o.quiet;
   io::ProgressLine progress(po);
   std::vector<double> ts, zs, ws;
-  double output_seconds = 0, max_disp = 0;
+  double output_seconds = 0, max_disp = 0, max_disp_from_fluid = 0;
   Stopwatch wall;
   if (!restarted) solver.fluid().initialize();
   release_if_due(solver);
@@ -121,6 +129,9 @@ void run(const Options& o) {
     zs.push_back(x[2]);
     ws.push_back(v[2]);
     max_disp = std::max(max_disp, double(s.grains().box().minimum_image(V(x - release)).norm()));
+    if (cloud)
+      max_disp_from_fluid = std::max(
+          max_disp_from_fluid, double(V(s.grains().box().minimum_image(V(x - release)) - cloud->displacement(s.fluid().particles())).norm()));
     vtk.maybe_write(s, output_seconds);
     progress.update(s.steps(), double(s.time()),
                     fmt::format("z {:.4f} m  w {:+.4f} m/s  PPE {} it  DEM {}", x[2], v[2],
@@ -144,6 +155,7 @@ void run(const Options& o) {
       .metric("terminal_drift_rel", drift)
       .metric("window_samples", double(settled.samples))
       .metric("max_displacement_d", max_disp / o.d)
+      .metric("max_displacement_from_fluid_d", cloud ? max_disp_from_fluid / o.d : std::numeric_limits<double>::quiet_NaN())
       .metric("fluid_rms_speed_at_release", fluid_rms_at_release);
   sum.parameter("s", o.s).parameter("d", o.d).parameter("l0_over_d", o.l0 / o.d).parameter("nu", o.nu)
       .parameter("width", width).parameter("depth", depth).parameter("rotation", o.rotation)

@@ -6,6 +6,8 @@
 // column sinks by about l0 over the first second) and the grain is released into it afterwards.
 #include "../coupling/coupled_tank.hpp"
 
+#include <demps/diagnostics/tracer_cloud.hpp>
+
 #include <catch2/catch.hpp>
 
 using namespace demps;
@@ -27,17 +29,8 @@ Fall settle(double s, double fall_time) {
   c.solver.run_until(kSettle, [](const auto&) {});
   c.solver.grains().add(x0, kD / 2, s * 1000);
 
-  const auto& fs = c.solver.fluid().particles();
-  std::vector<std::int64_t> near;
-  Vec<3, double> fluid0 = Vec<3, double>::Zero();
-  for (std::size_t i = 0; i < fs.size(); ++i)
-    if (fs.template get<mps::field::Kind>()[i] == std::uint8_t(mps::ParticleKind::Fluid) &&
-        (fs.template get<field::Position>()[i] - x0).norm() < 1.5 * kD) {
-      near.push_back(fs.template get<field::Id>()[i]);
-      fluid0 += fs.template get<field::Position>()[i];
-    }
+  const diagnostics::TracerCloud<3, double> near(c.solver.fluid().particles(), c.solver.fluid().box(), x0, 1.5 * kD);
   REQUIRE(near.size() >= 8);
-  fluid0 /= double(near.size());
 
   std::vector<double> z, w;
   Fall f;
@@ -47,13 +40,7 @@ Fall settle(double s, double fall_time) {
     z.push_back(xg[2]);
     w.push_back(gs.template get<dem::field::Velocity>()[0][2]);
     f.max_disp = std::max(f.max_disp, (xg - x0).norm() / kD);
-    const auto& p = sv.fluid().particles();
-    Vec<3, double> fluid = Vec<3, double>::Zero();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (std::find(near.begin(), near.end(), p.template get<field::Id>()[i]) != near.end())
-        fluid += p.template get<field::Position>()[i];
-    fluid /= double(near.size());
-    f.max_disp_from_fluid = std::max(f.max_disp_from_fluid, ((xg - x0) - (fluid - fluid0)).norm() / kD);
+    f.max_disp_from_fluid = std::max(f.max_disp_from_fluid, ((xg - x0) - near.displacement(sv.fluid().particles())).norm() / kD);
   });
   const auto settled = coupling::settled_speed<double>(z, w, x0[2], kD);  // as examples/settling
   if (settled.samples >= 4) {
@@ -79,6 +66,10 @@ TEST_CASE("a neutrally buoyant grain stays at rest in 3D", "[validation][couplin
   // The issue's criterion. It fails (0.59 d on 2026-12-13) because the water itself is not at rest: the
   // enhanced fluid in this 3D tank keeps an rms velocity of 1.1-1.4 cm/s for any dt from 0.7 to 2.8 ms, and
   // the grain goes with it (docs/results/sheetflow.md, "Neutral buoyancy"); the INFO line shows both.
+  // Measured 2026-12-13 (session 7): 0.63 d; relative to the mean of the 9 fluid particles that started
+  // within 1.5 d of it, 0.43 d (0.41 d for the 8 within 1.25 d, 0.56 d for the 110 within 3 d). So the
+  // grain does not simply go with its neighbours either; that is not asserted because no criterion for
+  // it is settled (the 8 particles' mean is itself a noisy proxy of the water the grain overlaps).
   INFO("largest displacement " << f.max_disp << " d; relative to the mean of the fluid particles that started "
        "around it " << f.max_disp_from_fluid << " d");
   CHECK(f.max_disp < 0.25);
