@@ -4,8 +4,9 @@
 // Metrics (summary.json): bottom_pressure_rel_error (time mean over the second half of the run, at the wall
 // particle under the middle of the tank, against rho g H), pressure_noise_rel (its standard deviation /
 // rho g H), face_pressure_over_rho_g_H and face_pressure_noise_rel (the same for the fluid's pressure
-// extrapolated to the middle of the bottom face, mps/face_probe.hpp: a sensor in the face), max_drift_l0 (largest fluid displacement / l0), fluid_rms_speed (root-mean-square fluid
-// speed, time mean over the second half; water at rest should have none) and fluid_rms_speed_final.
+// extrapolated to the middle of the bottom face, mps/face_probe.hpp: a sensor in the face), max_drift_l0
+// (largest fluid displacement / l0), fluid_rms_speed (root-mean-square fluid speed, time mean over the
+// second half; water at rest should have none) and fluid_rms_speed_final.
 // --periodic-sides makes the horizontal axes periodic (a layer of water on a floor, no side walls): what
 // the side walls add to the noise. Also probes.csv: t, p_bottom/(rho g H), u_rms, p_face/(rho g H).
 // The interior pressure line (mps/hydrostatic_line.hpp, second half, middle half of the width, rows off the
@@ -116,7 +117,8 @@ void run(const Case& c) {
   const double u_rms = second_half(u_series).first;
   {
     ScopedTimer t(output_seconds);
-    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H", "u_rms", "p_face_over_rho_g_H"}, t_series, p_series, u_series, face_series)
+    io::CsvTable::from_columns({"t", "p_bottom_over_rho_g_H", "u_rms", "p_face_over_rho_g_H"}, t_series, p_series,
+                               u_series, face_series)
         .write(std::filesystem::path(c.f.out) / "probes.csv");
   }
   auto s = examples::mps_summary("hydrostatic", fluid, c.f, wall, output_seconds);

@@ -128,10 +128,10 @@ void run(const Options& o) {
     ts.push_back(double(s.time()) - o.settle_time);
     zs.push_back(x[2]);
     ws.push_back(v[2]);
-    max_disp = std::max(max_disp, double(s.grains().box().minimum_image(V(x - release)).norm()));
+    const V moved = s.grains().box().minimum_image(V(x - release));
+    max_disp = std::max(max_disp, double(moved.norm()));
     if (cloud)
-      max_disp_from_fluid = std::max(
-          max_disp_from_fluid, double(V(s.grains().box().minimum_image(V(x - release)) - cloud->displacement(s.fluid().particles())).norm()));
+      max_disp_from_fluid = std::max(max_disp_from_fluid, double((moved - cloud->displacement(s.fluid().particles())).norm()));
     vtk.maybe_write(s, output_seconds);
     progress.update(s.steps(), double(s.time()),
                     fmt::format("z {:.4f} m  w {:+.4f} m/s  PPE {} it  DEM {}", x[2], v[2],
@@ -155,7 +155,8 @@ void run(const Options& o) {
       .metric("terminal_drift_rel", drift)
       .metric("window_samples", double(settled.samples))
       .metric("max_displacement_d", max_disp / o.d)
-      .metric("max_displacement_from_fluid_d", cloud ? max_disp_from_fluid / o.d : std::numeric_limits<double>::quiet_NaN())
+      .metric("max_displacement_from_fluid_d",
+              cloud ? max_disp_from_fluid / o.d : std::numeric_limits<double>::quiet_NaN())
       .metric("fluid_rms_speed_at_release", fluid_rms_at_release);
   sum.parameter("s", o.s).parameter("d", o.d).parameter("l0_over_d", o.l0 / o.d).parameter("nu", o.nu)
       .parameter("width", width).parameter("depth", depth).parameter("rotation", o.rotation)

@@ -50,9 +50,9 @@ TEMPLATE_TEST_CASE("hydrostatic tank, 1 s, 2D: bottom pressure and noise", "[val
   const double interior = line.pressure_at(0.0) / tank.rho_g_h;
   const double face_mean = std::accumulate(face_series.begin(), face_series.end(), 0.0) / double(face_series.size());
   INFO(F::variant() << ": p_bottom/(rho g H) = " << mean << ", noise " << noise << "; interior line at z = 0: "
-                    << interior << "; face sensor " << face_mean << ", its gradient / (rho g) " << line.gradient() * water / tank.rho_g_h
+                    << interior << ", its gradient / (rho g) " << line.gradient() * water / tank.rho_g_h
                     << ", p = 0 at " << (line.zero_height() - line.surface_particle_height()) / l0
-                    << " l0 above the top row");
+                    << " l0 above the top row; face sensor " << face_mean);
   CHECK(mean == Approx(1.0).epsilon(0.01));
   CHECK(noise < 0.02);
   CHECK(interior == Approx(1.0).epsilon(0.01));
