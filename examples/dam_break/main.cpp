@@ -2,11 +2,14 @@
 // length 4L. The surge front x_front(t) is compared, in Z = x_front/L against T = t sqrt(2g/L), with the
 // experiment (GUIDE.md section 3) until it reaches the far wall.
 //   dam_break --out out/dam_break [--dim 2|3] [--l0 0.0073] [--variant enhanced] [--probe x,y[,z]]... [--vtk]
-// Writes front.csv (t, x_front, T, Z), probes.csv (t, p0, p1, ...) and summary.json with front_rmse.
+// Writes front.csv (t, x_front, T, Z), probes.csv (t, p0, p1, ..., f0, f1, ...) and summary.json with
+// front_rmse. p<k> is the pressure of the wall particle nearest to the k-th --probe point, f<k> the fluid's
+// pressure extrapolated to the point itself (a sensor in the wall face: give a point on the face).
 #include "common/mps_case.hpp"
 
 #include <demps/io/csv_writer.hpp>
 #include <demps/io/run_main.hpp>
+#include <demps/mps/face_probe.hpp>
 
 #include <array>
 #include <cmath>
@@ -80,19 +83,23 @@ void run(const Case& c) {
   col[D - 1] = T(c.column_height);
   scene::build_fluid_block(tank.lo, col, p.l0, [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
 
-  // Probes: the wall particle nearest to each point, followed by id.
+  // Probes: the wall particle nearest to each point, followed by id (p<k>), and a face sensor at the point
+  // itself (f<k>: the fluid's pressure extrapolated to it from the fluid within re, mps/face_probe.hpp;
+  // nan while no water is there).
   std::vector<std::int64_t> probe_ids;
+  std::vector<mps::FacePressureProbe<D, T>> faces;
   for (const auto& s : c.probes) {
     const auto pt = parse_point(s, D);
     V q;
     for (int a = 0; a < D; ++a) q[a] = T(pt[std::size_t(a)]);
     probe_ids.push_back(mps::nearest_wall_id(fluid, q));
+    faces.emplace_back(q, p.re_over_l0 * p.l0);
   }
 
   const double L = c.column_width, tscale = std::sqrt(2.0 * c.g / L);
   const double x_wall = c.tank_length - 0.5 * c.f.l0;  // front particle centre touching the wall
   std::vector<double> t_front, x_front, T_front, Z_front;
-  std::vector<std::vector<double>> probe_series(probe_ids.size() + 1);
+  std::vector<std::vector<double>> probe_series(2 * probe_ids.size() + 1);
   bool reached_wall = false;
   double output_seconds = 0;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
@@ -115,6 +122,7 @@ void run(const Case& c) {
       for (std::size_t k = 0; k < probe_ids.size(); ++k)
         for (std::size_t i = 0; i < id.size(); ++i)
           if (id[i] == probe_ids[k]) probe_series[k + 1].push_back(double(pr[i]));
+      for (std::size_t k = 0; k < faces.size(); ++k) probe_series[probe_ids.size() + k + 1].push_back(faces[k].read(fl));
     }
   });
   int used = 0;
@@ -125,6 +133,7 @@ void run(const Case& c) {
     io::CsvTable::from_columns({"t", "x_front", "T", "Z"}, t_front, x_front, T_front, Z_front).write(out / "front.csv");
     std::vector<std::string> header{"t"};
     for (std::size_t k = 0; k < probe_ids.size(); ++k) header.push_back(fmt::format("p{}", k));
+    for (std::size_t k = 0; k < faces.size(); ++k) header.push_back(fmt::format("f{}", k));
     io::CsvTable table(header);
     for (std::size_t r = 0; r < probe_series[0].size(); ++r) {
       std::vector<double> row;
