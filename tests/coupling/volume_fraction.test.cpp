@@ -161,3 +161,44 @@ TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocit
   CHECK((after - before + grain_impulse).norm() < 1e-9 * grain_impulse.norm() + 1e-15);
   CHECK(grain_impulse[1] > 0);  // the grain moves down through still water: the drag points up
 }
+
+namespace {
+/// The drag impulse on the grain at centres[0] over one exchange (as in the test above: no fluid step in between), for grains
+/// of d = l0 = 4 mm at the given centres, all moving down at 0.1 m/s through still water.
+double drag_on_first(coupling::Hindrance h, const std::vector<Vec<2, double>>& centres) {
+  test::CoupledTank<2> c(0.004, 0.06, 0.06, 1e5);
+  coupling::VolumeFractionParams<double> vp;
+  vp.hindrance = h;
+  c.solver.scheme() = decltype(c)::Solver::scheme_type(vp);
+  auto& fl = c.solver.fluid();
+  auto& gr = c.solver.grains();
+  for (const auto& x : centres) gr.add(x, 0.002, 1540.0, Vec<2, double>(0.0, -0.1));
+  fl.initialize();
+  gr.setup();
+  c.solver.scheme().before_fluid(fl, gr);
+  const double dt = fl.params().dt_max;
+  c.solver.scheme().after_fluid(fl, gr, dt);
+  const auto& x = gr.storage().get<dem::field::Position>();  // the grains are sorted: find the first one
+  std::size_t first = 0;
+  for (std::size_t s = 1; s < x.size(); ++s)
+    if ((x[s] - centres[0]).norm() < (x[first] - centres[0]).norm()) first = s;
+  return (gr.storage().get<dem::field::ExternalForce>()[first][1] - 1000.0 * 9.81 * 3.14159265358979 * 0.002 * 0.002) * dt;
+}
+}  // namespace
+
+TEST_CASE("Di Felice hindrance: a lone grain keeps its drag, neighbours raise it", "[coupling][volume_fraction]") {
+  using H = coupling::Hindrance;
+  const Vec<2, double> x0(0.0301, 0.0302);
+  const double alone = drag_on_first(H::none, {x0});
+  CHECK(alone > 0);
+  CHECK(drag_on_first(H::di_felice, {x0}) == Approx(alone).epsilon(1e-12));  // its own volume is left out
+  const std::vector<Vec<2, double>> pair{x0, x0 + Vec<2, double>(0.0042, 0)}, trio{x0, x0 + Vec<2, double>(0.0042, 0),
+                                                                                 x0 - Vec<2, double>(0.0042, 0)};
+  const double pair_none = drag_on_first(H::none, pair), pair_df = drag_on_first(H::di_felice, pair);
+  const double trio_df = drag_on_first(H::di_felice, trio);
+  INFO("drag impulse alone " << alone << ", pair " << pair_none << " / " << pair_df << " (none / Di Felice), trio "
+                             << trio_df);
+  CHECK(pair_none == Approx(alone).epsilon(1e-9));  // still water: the neighbour leaves the mixture velocity alone
+  CHECK(pair_df > pair_none * (1 + 1e-3));           // one neighbour's share of the fluid particles raises it
+  CHECK(trio_df > pair_df * (1 + 1e-3));             // and two raise it more
+}

@@ -19,6 +19,7 @@
 //  stiff drag. docs/theory/coupling.md derives both and reports what each gives.
 #include "demps/core/errors.hpp"
 #include "demps/core/timer.hpp"
+#include "demps/coupling/di_felice.hpp"
 #include "demps/coupling/projection.hpp"
 #include "demps/dem/external_force.hpp"
 #include "demps/dem/fields.hpp"
@@ -46,10 +47,25 @@ enum class MomentumExchange {
   drag,
 };
 
+/// How the drag exchange's drag depends on the other grains around a grain (docs/theory/coupling.md,
+/// "Hindered settling"; examples/hindered_settling).
+enum class Hindrance {
+  /// The single-sphere drag at any concentration. The suspension's weight in the pressure is then the only
+  /// hindrance: a suspension settles at (1 - c)^0.59 of one grain's speed, against Richardson & Zaki's
+  /// (1 - c)^2.43 (docs/results/sheetflow.md).
+  none,
+  /// Di Felice (1994): the drag times eps^-chi(Re) (di_felice.hpp), eps = 1 - the fraction of other grains
+  /// in the fluid particles the grain overlaps (its own volume left out, so a lone grain keeps the
+  /// single-sphere drag).
+  di_felice,
+};
+
 /// Runtime parameters of the volume-fraction coupling.
 template <class T>
 struct VolumeFractionParams {
   MomentumExchange exchange = MomentumExchange::drag;
+  /// Only read by the drag exchange.
+  Hindrance hindrance = Hindrance::none;
   /// mu_s of eq. (4) [Pa s]; negative = the liquid's viscosity (the paper gives no value; docs/theory/coupling.md).
   T solid_viscosity = T(-1);
   /// Scale each grain's overlaps so that it projects exactly its own volume (projection.hpp).
@@ -215,7 +231,7 @@ struct VolumeFraction {
     /// The drag exchange (MomentumExchange::drag): for every grain, the mixture velocity around it (overlap
     /// weighted), the relative velocity w, the Schiller-Naumann drag coefficient b = 3 pi mu d (1 + 0.15
     /// Re^0.687) and the reduced mass m* of the grain and the liquid in its overlap; the relative velocity
-    /// decays as exp(-b dt / m*) over the coming step (the step is not known yet: the last one is used, and
+    /// decays as exp(-b dt / m*) over the coming step (b times Di Felice's eps^-chi with Hindrance::di_felice) (the step is not known yet: the last one is used, and
     /// the impulse is spread over the step actually taken). The grain gets the impulse J = m* w (1 - e^-x),
     /// the mixture in its overlap -J, shared by overlap volume.
     void exchange_drag(Fluid& fluid, Grains& grains) {
@@ -231,21 +247,27 @@ struct VolumeFraction {
       const auto& fp = fluid.params();
       const T vf = ball_volume<D, T>(fluid_particle_radius<D, T>(fp.l0));
       const T dt = fluid.last_dt() > T(0) ? fluid.last_dt() : fp.dt_max;
+      const bool hindered = p_.hindrance == Hindrance::di_felice;
       sum_v_.assign(ng, T(0));
       sum_u_.assign(ng, VecT::Zero());
+      if (hindered) sum_other_.assign(ng, T(0));
       drag_impulse_.assign(ng, VecT::Zero());
       for (std::size_t i = 0; i < nf; ++i)
         for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
           const auto s = std::size_t(list_.grain[k]);
           sum_v_[s] += list_.volume[k];
           sum_u_[s] += list_.volume[k] * uf[i];
+          // the other grains' fraction of fluid particle i (phi_i less this grain's share; clipping may
+          // have scaled phi_i below the sum of its shares)
+          if (hindered) sum_other_[s] += list_.volume[k] * std::max(list_.fraction[i] - list_.volume[k] / vf, T(0));
         }
       for (std::size_t s = 0; s < ng; ++s) {
         if (!(sum_v_[s] > T(0))) continue;
         const VecT w = sum_u_[s] / sum_v_[s] - vg[s];  // mixture velocity around the grain, relative
         const T d = T(2) * rg[s], speed = w.norm();
         const T re = fp.density * speed * d / std::max(fp.viscosity, std::numeric_limits<T>::min());
-        const T b = T(3) * std::numbers::pi_v<T> * fp.viscosity * d * (T(1) + T(0.15) * std::pow(re, T(0.687)));
+        T b = T(3) * std::numbers::pi_v<T> * fp.viscosity * d * (T(1) + T(0.15) * std::pow(re, T(0.687)));
+        if (hindered) b *= di_felice_factor(std::clamp(T(1) - sum_other_[s] / sum_v_[s], T(0.1), T(1)), re);
         const T m_liquid = fp.density * sum_v_[s];
         const T m_red = fixed[s] ? m_liquid : mg[s] * m_liquid / (mg[s] + m_liquid);
         drag_impulse_[s] = m_red * (T(1) - std::exp(-b * dt / m_red)) * w;
@@ -263,7 +285,7 @@ struct VolumeFraction {
     ProjectionStats<T> stats_{};
     std::vector<std::uint8_t> take_;
     std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
-    std::vector<T> sum_v_;
+    std::vector<T> sum_v_, sum_other_;
     std::vector<T> row_rho_;
     std::vector<std::int64_t> row_id_, index_of_id_;
     double seconds_ = 0;
