@@ -188,12 +188,14 @@ double drag_on_first(coupling::Hindrance h, const std::vector<Vec<2, double>>& c
 
 TEST_CASE("Di Felice hindrance: a lone grain keeps its drag, neighbours raise it", "[coupling][volume_fraction]") {
   using H = coupling::Hindrance;
-  const Vec<2, double> x0(0.0301, 0.0302);
+  const Vec<2, double> x0(0.0305, 0.0195);
   const double alone = drag_on_first(H::none, {x0});
   CHECK(alone > 0);
   CHECK(drag_on_first(H::di_felice, {x0}) == Approx(alone).epsilon(1e-12));  // its own volume is left out
+  // the voidage cells (at least 3 l0 = 12 mm) tile the box from its corner at (-20, -20) mm: 12.5 x 12.7 mm,
+  // so [30, 42.5) x [18.2, 30.9) mm holds all three grains
   const std::vector<Vec<2, double>> pair{x0, x0 + Vec<2, double>(0.0042, 0)}, trio{x0, x0 + Vec<2, double>(0.0042, 0),
-                                                                                 x0 - Vec<2, double>(0.0042, 0)};
+                                                                                 x0 + Vec<2, double>(0, 0.0042)};
   const double pair_none = drag_on_first(H::none, pair), pair_df = drag_on_first(H::di_felice, pair);
   const double trio_df = drag_on_first(H::di_felice, trio);
   INFO("drag impulse alone " << alone << ", pair " << pair_none << " / " << pair_df << " (none / Di Felice), trio "

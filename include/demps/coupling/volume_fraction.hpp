@@ -19,6 +19,7 @@
 //  stiff drag. docs/theory/coupling.md derives both and reports what each gives.
 #include "demps/core/errors.hpp"
 #include "demps/core/timer.hpp"
+#include "demps/coupling/cell_concentration.hpp"
 #include "demps/coupling/di_felice.hpp"
 #include "demps/coupling/projection.hpp"
 #include "demps/dem/external_force.hpp"
@@ -54,9 +55,9 @@ enum class Hindrance {
   /// hindrance: a suspension settles at (1 - c)^0.59 of one grain's speed, against Richardson & Zaki's
   /// (1 - c)^2.43 (docs/results/sheetflow.md).
   none,
-  /// Di Felice (1994): the drag times eps^-chi(Re) (di_felice.hpp), eps = 1 - the fraction of other grains
-  /// in the fluid particles the grain overlaps (its own volume left out, so a lone grain keeps the
-  /// single-sphere drag).
+  /// Di Felice (1994): the drag times eps^-chi(Re) (di_felice.hpp), eps = 1 - the fraction of the other
+  /// grains in the grain's cell of a grid at least voidage_cell wide (cell_concentration.hpp; its own
+  /// volume left out, so a lone grain keeps the single-sphere drag).
   di_felice,
 };
 
@@ -66,6 +67,9 @@ struct VolumeFractionParams {
   MomentumExchange exchange = MomentumExchange::drag;
   /// Only read by the drag exchange.
   Hindrance hindrance = Hindrance::none;
+  /// Cell width of the concentration Hindrance::di_felice reads [m]; <= 0: 3 l0 (3 d at the paper's l0 = d,
+  /// the smallest cell unresolved CFD-DEM averages over).
+  T voidage_cell = T(-1);
   /// mu_s of eq. (4) [Pa s]; negative = the liquid's viscosity (the paper gives no value; docs/theory/coupling.md).
   T solid_viscosity = T(-1);
   /// Scale each grain's overlaps so that it projects exactly its own volume (projection.hpp).
@@ -98,6 +102,7 @@ struct VolumeFraction {
     bind() = default;
     explicit bind(const Parameters& p) : p_(p) {
       if (!(p.solid_viscosity < T(0))) check::non_negative("coupling.solid_viscosity", p.solid_viscosity);
+      check::finite("coupling.voidage_cell", p.voidage_cell);
     }
 
     const Parameters& parameters() const noexcept { return p_; }
@@ -250,16 +255,23 @@ struct VolumeFraction {
       const bool hindered = p_.hindrance == Hindrance::di_felice;
       sum_v_.assign(ng, T(0));
       sum_u_.assign(ng, VecT::Zero());
-      if (hindered) sum_other_.assign(ng, T(0));
+      if (hindered) {
+        const auto& xf = fs.template get<demps::field::Position>();
+        const auto& kind = fs.template get<mps::field::Kind>();
+        fluid_x_.clear();
+        for (std::size_t i = 0; i < nf; ++i)
+          if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) fluid_x_.push_back(xf[i]);
+        grain_volume_.resize(ng);
+        for (std::size_t s = 0; s < ng; ++s) grain_volume_[s] = ball_volume<D, T>(rg[s]);
+        cells_.build(fluid.box(), std::span<const VecT>(fluid_x_), vf, std::span<const VecT>(gs.template get<dem::field::Position>()),
+                     std::span<const T>(grain_volume_), p_.voidage_cell > T(0) ? p_.voidage_cell : T(3) * fp.l0);
+      }
       drag_impulse_.assign(ng, VecT::Zero());
       for (std::size_t i = 0; i < nf; ++i)
         for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
           const auto s = std::size_t(list_.grain[k]);
           sum_v_[s] += list_.volume[k];
           sum_u_[s] += list_.volume[k] * uf[i];
-          // the other grains' fraction of fluid particle i (phi_i less this grain's share; clipping may
-          // have scaled phi_i below the sum of its shares)
-          if (hindered) sum_other_[s] += list_.volume[k] * std::max(list_.fraction[i] - list_.volume[k] / vf, T(0));
         }
       for (std::size_t s = 0; s < ng; ++s) {
         if (!(sum_v_[s] > T(0))) continue;
@@ -267,7 +279,7 @@ struct VolumeFraction {
         const T d = T(2) * rg[s], speed = w.norm();
         const T re = fp.density * speed * d / std::max(fp.viscosity, std::numeric_limits<T>::min());
         T b = T(3) * std::numbers::pi_v<T> * fp.viscosity * d * (T(1) + T(0.15) * std::pow(re, T(0.687)));
-        if (hindered) b *= di_felice_factor(std::clamp(T(1) - sum_other_[s] / sum_v_[s], T(0.1), T(1)), re);
+        if (hindered) b *= di_felice_factor(std::max(T(1) - cells_.other_fraction(s, grain_volume_[s]), T(0.1)), re);
         const T m_liquid = fp.density * sum_v_[s];
         const T m_red = fixed[s] ? m_liquid : mg[s] * m_liquid / (mg[s] + m_liquid);
         drag_impulse_[s] = m_red * (T(1) - std::exp(-b * dt / m_red)) * w;
@@ -285,7 +297,9 @@ struct VolumeFraction {
     ProjectionStats<T> stats_{};
     std::vector<std::uint8_t> take_;
     std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
-    std::vector<T> sum_v_, sum_other_;
+    std::vector<T> sum_v_, grain_volume_;
+    std::vector<VecT> fluid_x_;
+    CellConcentration<D, T> cells_;
     std::vector<T> row_rho_;
     std::vector<std::int64_t> row_id_, index_of_id_;
     double seconds_ = 0;
