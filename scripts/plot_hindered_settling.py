@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Plot the hindered-settling sweep: w / w0 against concentration beside Richardson & Zaki (1954).
 
-    /usr/bin/python3 scripts/plot_hindered_settling.py sweep.csv hindrance.png
+    /usr/bin/python3 scripts/plot_hindered_settling.py sweep.csv [sweep2.csv ...] hindrance.png
 
-sweep.csv comes from scripts/gather_summaries.py over examples/hindered_settling runs. w0, the model's
-single-grain speed, is taken from the most dilute run divided by its Richardson-Zaki factor (1 - c)^n;
-the Ferguson & Church reference is drawn as well. Prints the table it plots."""
+sweep.csv comes from scripts/gather_summaries.py over examples/hindered_settling runs. w0 is the Ferguson &
+Church single-grain speed (the model's own single grain at l0 = d settles 3 % faster in a walled tank,
+docs/results/sheetflow.md). Several sweeps (CSV files) are drawn side by side, labelled by variant.
+Prints the table it plots."""
 import csv
 import sys
 
@@ -15,28 +16,29 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(src, png):
-    rows = [r for r in csv.DictReader(open(src)) if r.get("case") == "hindered_settling" and r.get("metric.settling_velocity")]
-    if not rows:
-        sys.exit(f"{src}: no hindered_settling runs with a settling velocity")
-    rows.sort(key=lambda r: float(r["param.concentration"]))
-    c = [float(r["param.concentration"]) for r in rows]
-    w = [float(r["metric.settling_velocity"]) for r in rows]
-    n = float(rows[0]["metric.rowe_exponent"])
-    w_ref = float(rows[0]["metric.reference_single"])
-    w0 = w[0] / (1 - c[0]) ** n
-    print(f"Rowe exponent n = {n:.3f}; model w0 (from c = {c[0]}) = {w0:.4f} m/s; Ferguson-Church {w_ref:.4f} m/s")
-    print("c, w [m/s], w/w0, (1-c)^n, ratio")
-    for ci, wi in zip(c, w):
-        rz = (1 - ci) ** n
-        print(f"{ci:.3f}, {wi:.4f}, {wi / w0:.3f}, {rz:.3f}, {wi / w0 / rz:.3f}")
+def main(sources, png):
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    n = None
+    for src in sources:
+        rows = [r for r in csv.DictReader(open(src)) if r.get("case") == "hindered_settling" and r.get("metric.settling_velocity")]
+        if not rows:
+            sys.exit(f"{src}: no hindered_settling runs with a settling velocity")
+        rows.sort(key=lambda r: float(r["param.concentration"]))
+        c = [float(r["param.concentration"]) for r in rows]
+        w = [float(r["metric.settling_velocity"]) for r in rows]
+        n = float(rows[0]["metric.rowe_exponent"])
+        w0 = float(rows[0]["metric.reference_single"])
+        label = rows[0].get("param.hindrance") or "none"  # runs before the flag existed had none
+        print(f"{src}: hindrance {label}; Rowe exponent n = {n:.3f}; w0 (Ferguson-Church) = {w0:.4f} m/s")
+        print("c, w [m/s], w/w0, (1-c)^n, w / w_RZ")
+        for ci, wi in zip(c, w):
+            rz = (1 - ci) ** n
+            print(f"{ci:.3f}, {wi:.4f}, {wi / w0:.3f}, {rz:.3f}, {wi / w0 / rz:.3f}")
+        ax.plot(c, [wi / w0 for wi in w], "o-", label=f"demps, hindrance = {label}")
     grid = [i / 100 for i in range(0, 51)]
-    fig, ax = plt.subplots(figsize=(5, 4))
-    ax.plot(grid, [(1 - x) ** n for x in grid], "k-", label=f"Richardson-Zaki, n = {n:.2f}")
-    ax.plot(c, [wi / w0 for wi in w], "o-", label="demps (w / model w0)")
-    ax.plot(c, [wi / w_ref for wi in w], "s--", mfc="none", label="demps (w / Ferguson-Church)")
+    ax.plot(grid, [(1 - x) ** n for x in grid], "k-", label=f"Richardson-Zaki, n = {n:.2f} (Rowe)")
     ax.set_xlabel("volume concentration c")
-    ax.set_ylabel("w / w0")
+    ax.set_ylabel("w / w0 (Ferguson & Church)")
     ax.set_ylim(0, 1.15)
     ax.grid(alpha=0.3)
     ax.legend()
@@ -45,6 +47,6 @@ def main(src, png):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    if len(sys.argv) < 3:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(sys.argv[1:-1], sys.argv[-1])

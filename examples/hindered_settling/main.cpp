@@ -8,13 +8,15 @@
 // Then grains fill the column from 2 d above the floor to 4 d below the surface at volume concentration c,
 // on a jittered cubic lattice (no overlaps), all at rest.
 // Measured: the mean vertical velocity of the grains in a fixed band (--band-lo to --band-hi diameters above
-// the floor), over the window --window-start to --end-time after the release. The band lies below the
-// suspension's upper interface and above the sediment building on the floor for that window (checked and
-// reported: the metric band_grains_min must stay well above 0).
+// the floor), over the window --window-start to --end-time after the release. The band must lie below the
+// suspension's upper interface and above the deposit building on the floor for the whole window: a band
+// emptied shows in band_grains_min, a deposit rising into it in settling_drift.
 // Metrics (summary.json): settling_velocity (mean downward grain speed in the band over the window),
 // reference_single (Ferguson & Church), rowe_exponent, richardson_zaki_velocity (reference_single
 // (1 - c)^n), settling_over_single (settling_velocity / reference_single), settling_over_richardson_zaki,
-// band_grains_mean, band_grains_min. A sweep over c divides by the run at the smallest c for the model's own
+// band_grains_mean, band_grains_min, settling_drift (the change of the band's mean speed between the two
+// halves of the window, relative to the mean: steady when small; a deposit that rises into the band makes
+// it large and negative). A sweep over c divides by the run at the smallest c for the model's own
 // single-grain speed (docs/results/sheetflow.md). Also series.csv: t, w_band, grains_in_band, z_top (the
 // mean height of the top 5 % of the grains).
 #include "common/coupled_case.hpp"
@@ -124,16 +126,24 @@ void run(const Options& o) {
   progress.finish();
   const double wall_s = wall.seconds();
 
-  double w_sum = 0, n_sum = 0, n_min = std::numeric_limits<double>::infinity();
-  std::size_t samples = 0;
+  // window mean, and its drift: the change between the window's halves relative to the mean (a deposit
+  // rising into the band, or an unsteady suspension, shows as a large drift)
+  double n_sum = 0, n_min = std::numeric_limits<double>::infinity();
+  std::vector<double> w_window;
   for (std::size_t k = 0; k < ts.size(); ++k)
     if (ts[k] >= o.window_start && counts[k] > 0) {
-      w_sum += -ws[k];
+      w_window.push_back(-ws[k]);
       n_sum += counts[k];
       n_min = std::min(n_min, counts[k]);
-      ++samples;
     }
-  const double w_mean = samples ? w_sum / double(samples) : std::numeric_limits<double>::quiet_NaN();
+  const std::size_t samples = w_window.size(), half = samples / 2;
+  const auto mean_of = [&](std::size_t a, std::size_t b) {
+    double m = 0;
+    for (std::size_t k = a; k < b; ++k) m += w_window[k];
+    return b > a ? m / double(b - a) : std::numeric_limits<double>::quiet_NaN();
+  };
+  const double w_mean = mean_of(0, samples);
+  const double drift = samples >= 2 ? (mean_of(half, samples) - mean_of(0, half)) / w_mean : std::numeric_limits<double>::quiet_NaN();
   const double n_rowe = coupling::rowe_exponent(std::abs(w_ref) * o.d / o.nu);
   const double w_rz = coupling::richardson_zaki(std::abs(w_ref), o.concentration, n_rowe);
   {
@@ -151,15 +161,17 @@ void run(const Options& o) {
       .metric("settling_over_richardson_zaki", w_mean / w_rz)
       .metric("band_grains_mean", samples ? n_sum / double(samples) : 0.0)
       .metric("band_grains_min", samples ? n_min : 0.0)
-      .metric("window_samples", double(samples));
+      .metric("window_samples", double(samples))
+      .metric("settling_drift", drift);
   sum.parameter("concentration", o.concentration).parameter("s", o.s).parameter("d", o.d)
       .parameter("l0_over_d", o.l0 / o.d).parameter("width", width).parameter("depth", depth)
       .parameter("band_lo", band_lo).parameter("band_hi", band_hi).parameter("window_start", o.window_start)
       .parameter("end_time", o.end_time).parameter("settle_time", o.settle_time).parameter("fluid_variant", o.variant).parameter("hindrance", o.hindrance)
       .parameter("seed", double(o.seed));
   std::printf("hindered settling c = %.3g (%zu grains): w = %.4f m/s, single-grain reference %.4f, Richardson-Zaki "
-              "(n = %.2f) %.4f, w / w_RZ = %.3f, band grains min %.0f\n",
-              o.concentration, grains.size(), w_mean, std::abs(w_ref), n_rowe, w_rz, w_mean / w_rz, samples ? n_min : 0.0);
+              "(n = %.2f) %.4f, w / w_RZ = %.3f, drift %+.1f %%, band grains min %.0f\n",
+              o.concentration, grains.size(), w_mean, std::abs(w_ref), n_rowe, w_rz, w_mean / w_rz, 100 * drift,
+              samples ? n_min : 0.0);
   io::finish_run(sum, o.out);
 }
 
