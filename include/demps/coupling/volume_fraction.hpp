@@ -236,8 +236,9 @@ struct VolumeFraction {
     /// The drag exchange (MomentumExchange::drag): for every grain, the mixture velocity around it (overlap
     /// weighted), the relative velocity w, the Schiller-Naumann drag coefficient b = 3 pi mu d (1 + 0.15
     /// Re^0.687) and the reduced mass m* of the grain and the liquid in its overlap; the relative velocity
-    /// decays as exp(-b dt / m*) over the coming step (b times Di Felice's eps^-chi with Hindrance::di_felice) (the step is not known yet: the last one is used, and
-    /// the impulse is spread over the step actually taken). The grain gets the impulse J = m* w (1 - e^-x),
+    /// decays as exp(-b dt / m*) over the coming step (the step is not known yet: the last one is used, and
+    /// the impulse is spread over the step actually taken); with Hindrance::di_felice b carries Di Felice's
+    /// eps^-chi, eps from the cell concentration. The grain gets the impulse J = m* w (1 - e^-x),
     /// the mixture in its overlap -J, shared by overlap volume.
     void exchange_drag(Fluid& fluid, Grains& grains) {
       auto& fs = fluid.particles();
@@ -263,8 +264,9 @@ struct VolumeFraction {
           if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) fluid_x_.push_back(xf[i]);
         grain_volume_.resize(ng);
         for (std::size_t s = 0; s < ng; ++s) grain_volume_[s] = ball_volume<D, T>(rg[s]);
-        cells_.build(fluid.box(), std::span<const VecT>(fluid_x_), vf, std::span<const VecT>(gs.template get<dem::field::Position>()),
-                     std::span<const T>(grain_volume_), p_.voidage_cell > T(0) ? p_.voidage_cell : T(3) * fp.l0);
+        cells_.build(fluid.box(), std::span<const VecT>(fluid_x_), vf,
+                     std::span<const VecT>(gs.template get<dem::field::Position>()), std::span<const T>(grain_volume_),
+                     p_.voidage_cell > T(0) ? p_.voidage_cell : T(3) * fp.l0);
       }
       drag_impulse_.assign(ng, VecT::Zero());
       for (std::size_t i = 0; i < nf; ++i)
