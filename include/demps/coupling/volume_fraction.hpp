@@ -52,7 +52,7 @@ enum class MomentumExchange {
 /// "Hindered settling"; examples/hindered_settling).
 enum class Hindrance {
   /// The single-sphere drag at any concentration. The suspension's weight in the pressure is then the only
-  /// hindrance: a suspension settles at (1 - c)^0.59 of one grain's speed, against Richardson & Zaki's
+  /// hindrance: a suspension settles at about (1 - c)^0.5 of one grain's speed, against Richardson & Zaki's
   /// (1 - c)^2.43 (docs/results/sheetflow.md).
   none,
   /// Di Felice (1994): the drag times eps^-chi(Re) (di_felice.hpp), eps = 1 - the fraction of the other
