@@ -13,6 +13,8 @@
 #include <demps/mps/variants.hpp>
 #include <demps/solver.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -26,6 +28,31 @@ void dispatch_coupled_fluid(const std::string& variant, Fn&& fn) {
   else if (variant == "hl-hs-ecs") fn.template operator()<mps::HlHsEcsFluid<3, double>>();
   else if (variant == "hl-hs-ecs-ds") fn.template operator()<mps::HlHsEcsDsFluid<3, double>>();
   else fn.template operator()<mps::EnhancedFluid<3, double>>();
+}
+
+/// Still water for the settling cases (settling, hindered_settling): the variant's kernel radius, gravity
+/// -g along z, and a step bound at Courant number 0.2 for the reference settling speed w_ref (at least 0.05 m/s).
+template <class Fluid>
+typename Fluid::Params still_water_params(double l0, double nu, double g, double w_ref) {
+  typename Fluid::Params fp;
+  fp.l0 = l0;
+  fp.re_over_l0 = mps::default_re_over_l0<Fluid>;
+  fp.density = 1000;
+  fp.viscosity = 1000 * nu;
+  fp.gravity = Vec<3, double>(0, 0, -g);
+  fp.dt_max = 0.2 * l0 / std::max(std::abs(w_ref), 0.05);
+  return fp;
+}
+
+/// The grain contact of the settling cases: linear spring-dashpot of the given stiffness, restitution 0.5,
+/// friction 0.4.
+template <class Grains>
+typename Grains::LawParameters settling_contact(double stiffness) {
+  typename Grains::LawParameters lp;
+  lp.stiffness = stiffness;
+  lp.restitution = 0.5;
+  lp.friction.mu = 0.4;
+  return lp;
 }
 
 /// VTK series of fluid particles and grains (<out>/fluid.pvd, <out>/grains.pvd), written every `every`

@@ -52,14 +52,8 @@ void run(const Options& o) {
   using Solver = Coupled<Fluid, Grains, coupling::VolumeFraction>;
   const T g = 9.81, rho_l = 1000, width = o.width_d * o.d, depth = o.depth_d * o.d;
 
-  typename Fluid::Params fp;
-  fp.l0 = o.l0;
-  fp.re_over_l0 = T(mps::default_re_over_l0<Fluid>);
-  fp.density = rho_l;
-  fp.viscosity = rho_l * o.nu;
-  fp.gravity = V(0, 0, -g);
   const T w_ref = coupling::FergusonChurch<T>{}(o.d, o.s, o.nu, g);
-  fp.dt_max = T(0.2) * o.l0 / std::max(std::abs(w_ref), T(0.05));
+  const auto fp = examples::still_water_params<Fluid>(o.l0, o.nu, g, w_ref);
   scene::TankSpec<3, T> tank;
   tank.hi = V(width, width, T(1.25) * depth);
   tank.l0 = o.l0;
@@ -68,10 +62,7 @@ void run(const Options& o) {
   const Box<3, T> box = tank.domain();
   typename Grains::Parameters gp;
   gp.gravity = fp.gravity;
-  typename Grains::LawParameters lp;
-  lp.stiffness = o.stiffness;
-  lp.restitution = 0.5;
-  lp.friction.mu = 0.4;
+  const auto lp = examples::settling_contact<Grains>(o.stiffness);
   coupling::VolumeFractionParams<T> vp;
   vp.hindrance = o.hindrance == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
   Solver solver(box, fp, gp, lp, vp);
