@@ -6,6 +6,7 @@
 
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
+#include <demps/io/cli.hpp>
 #include <demps/io/progress.hpp>
 #include <demps/io/run_report.hpp>
 #include <demps/io/summary.hpp>
@@ -55,6 +56,16 @@ typename Grains::LawParameters settling_contact(double stiffness) {
   return lp;
 }
 
+/// --hindrance (coupling::Hindrance) for the coupled examples: the flag, the setting each value names, and back.
+inline void add_hindrance_flag(io::CommandLine& cli, std::string& target) {
+  cli.add("--hindrance", target, "drag among other grains (coupling::Hindrance; docs/theory/coupling.md)")
+      .one_of({"none", "di-felice"});
+}
+inline coupling::Hindrance hindrance_of(const std::string& flag) {
+  return flag == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
+}
+inline std::string hindrance_flag(coupling::Hindrance h) { return h == coupling::Hindrance::di_felice ? "di-felice" : "none"; }
+
 /// VTK series of fluid particles and grains (<out>/fluid.pvd, <out>/grains.pvd), written every `every`
 /// simulated seconds when enabled.
 class CoupledVtk {
@@ -87,7 +98,8 @@ private:
 };
 
 /// The summary every coupled example writes: identity, timing breakdown (neighbour and PPE from the fluid,
-/// DEM, projection, output), PPE statistics, DEM step ratio.
+/// DEM, projection, output), PPE statistics, DEM step ratio; with the volume-fraction coupling, its
+/// hindrance (a hindered drag is a scheme of its own in the plots: " + di-felice" on the variant).
 template <class Solver>
 io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, double wall, double output_seconds) {
   io::RunSummary r;
@@ -120,6 +132,11 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))
       .parameter("courant", double(s.fluid().courant()));
   if (s.grains().size() > 0) r.parameter("dem_dt", double(s.grains().dt())).parameter("dem_tc_over_dt", double(s.grains().dt_ratio()));
+  if constexpr (requires { s.scheme().parameters().hindrance; }) {
+    const coupling::Hindrance h = s.scheme().parameters().hindrance;
+    r.parameter("hindrance", hindrance_flag(h));
+    if (h != coupling::Hindrance::none) r.variant += " + " + hindrance_flag(h);
+  }
   return r;
 }
 

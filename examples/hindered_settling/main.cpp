@@ -16,8 +16,8 @@
 // (1 - c)^n), settling_over_single (settling_velocity / reference_single), settling_over_richardson_zaki,
 // band_grains_mean, band_grains_min, settling_drift (the change of the band's mean speed between the two
 // halves of the window, relative to the mean: steady when small; a deposit that rises into the band makes
-// it large and negative). A sweep over c divides by the run at the smallest c for the model's own
-// single-grain speed (docs/results/sheetflow.md). Also series.csv: t, w_band, grains_in_band, z_top (the
+// it large and negative). scripts/sweep_hindered_settling.sh runs a sweep over c and plots w against
+// Richardson & Zaki, both over Ferguson & Church's w0 (docs/results/sheetflow.md). Also series.csv: t, w_band, grains_in_band, z_top (the
 // mean height of the top 5 % of the grains).
 #include "common/coupled_case.hpp"
 
@@ -64,7 +64,7 @@ void run(const Options& o) {
   gp.gravity = fp.gravity;
   const auto lp = examples::settling_contact<Grains>(o.stiffness);
   coupling::VolumeFractionParams<T> vp;
-  vp.hindrance = o.hindrance == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
+  vp.hindrance = examples::hindrance_of(o.hindrance);
   Solver solver(box, fp, gp, lp, vp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
@@ -143,7 +143,6 @@ void run(const Options& o) {
         .write(std::filesystem::path(o.out) / "series.csv");
   }
   auto sum = examples::coupled_summary("hindered_settling", solver, wall_s, output_seconds);
-  if (o.hindrance != "none") sum.variant += " + " + o.hindrance;  // a scheme of its own in the plots
   sum.metric("settling_velocity", w_mean)
       .metric("reference_single", std::abs(w_ref))
       .metric("rowe_exponent", n_rowe)
@@ -157,7 +156,7 @@ void run(const Options& o) {
   sum.parameter("concentration", o.concentration).parameter("s", o.s).parameter("d", o.d)
       .parameter("l0_over_d", o.l0 / o.d).parameter("width", width).parameter("depth", depth)
       .parameter("band_lo", band_lo).parameter("band_hi", band_hi).parameter("window_start", o.window_start)
-      .parameter("end_time", o.end_time).parameter("settle_time", o.settle_time).parameter("fluid_variant", o.variant).parameter("hindrance", o.hindrance)
+      .parameter("end_time", o.end_time).parameter("settle_time", o.settle_time).parameter("fluid_variant", o.variant)
       .parameter("seed", double(o.seed));
   std::printf("hindered settling c = %.3g (%zu grains): w = %.4f m/s, single-grain reference %.4f, Richardson-Zaki "
               "(n = %.2f) %.4f, w / w_RZ = %.3f, drift %+.1f %%, band grains min %.0f\n",
@@ -184,7 +183,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--nu", o.nu, "kinematic viscosity of the water [m2/s]").greater_than(0.0).at_most(1.0);
   cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
   cli.add("--seed", o.seed, "seed of the lattice jitter").range(0, 1 << 30);
-  cli.add("--hindrance", o.hindrance, "drag among other grains (coupling::Hindrance)").one_of({"none", "di-felice"});
+  examples::add_hindrance_flag(cli, o.hindrance);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");

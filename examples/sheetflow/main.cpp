@@ -113,7 +113,7 @@ void run(const Options& o) {
   gp.dt_ratio = o.dem_dt_ratio;
   gp.initial_overlap = dem::InitialOverlap::relax;  // a bed poured for a short time may still be compressed
   coupling::VolumeFractionParams<double> vp;
-  vp.hindrance = o.hindrance == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
+  vp.hindrance = examples::hindrance_of(o.hindrance);
   Solver solver(tank.domain(), fp, gp, lp, vp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
@@ -263,7 +263,6 @@ void run(const Options& o) {
   const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
 
   auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
-  if (o.hindrance != "none") sum.variant += " + " + o.hindrance;  // a scheme of its own in the plots
   sum.metric("bed_concentration", bed_c)
       .metric("steady", verdict.steady ? 1.0 : 0.0)
       .metric("steady_relative_change", double(verdict.relative_change))
@@ -277,7 +276,7 @@ void run(const Options& o) {
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
       .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("restitution", o.restitution)
       .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("side_window_d", o.side_window_d)
-      .parameter("side_visible_fraction", o.side_fraction).parameter("hindrance", o.hindrance)
+      .parameter("side_visible_fraction", o.side_fraction)
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
   std::printf("sheetflow: u_grain %.4f m/s (steady: %s, change %.3g), bed concentration %.3f; projected paper-scale "
@@ -315,8 +314,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--side-visible-fraction", o.side_fraction,
           "eq. (24) counts a grain whose centre shows and at least this share of its disc (0: the centre alone)")
       .at_least(0.0).at_most(1.0);
-  cli.add("--hindrance", o.hindrance, "drag among other grains (coupling::Hindrance; docs/theory/coupling.md)")
-      .one_of({"none", "di-felice"});
+  examples::add_hindrance_flag(cli, o.hindrance);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
           "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")
