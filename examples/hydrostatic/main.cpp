@@ -88,7 +88,6 @@ void run(const Case& c) {
       if (id[i] == probe_id) {
         t_series.push_back(double(fl.time()));
         p_series.push_back(double(pr[i]) / rho_g_h);
-        face_series.push_back(face.read(fl) / rho_g_h);
       }
       if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) {
         max_drift = std::max(max_drift, double((x[i] - start[std::size_t(id[i])]).norm()) / double(l0));
@@ -97,6 +96,7 @@ void run(const Case& c) {
       }
     }
     u_series.push_back(std::sqrt(u2 / double(std::max<std::size_t>(nf, 1))));
+    face_series.push_back(face.read(fl) / rho_g_h);
   });
   // time mean and standard deviation over the second half of the run
   auto second_half = [&](const std::vector<double>& series) {
