@@ -12,6 +12,7 @@
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
+#include "demps/mps/particle_kind.hpp"
 
 #include <algorithm>
 #include <array>
@@ -28,14 +29,16 @@ class CellConcentration {
 public:
   using VecT = Vec<D, T>;
 
-  /// fluid: positions of the fluid particles (walls and dummies left out by the caller), each of volume vf;
-  /// grains: centres and volumes. Cells at least h wide.
-  void build(const Box<D, T>& box, std::span<const VecT> fluid, T vf, std::span<const VecT> grains,
-             std::span<const T> grain_volume, T h) {
+  /// x, kind: the fluid solver's particles (only ParticleKind::Fluid ones count), each of volume vf; grains:
+  /// centres and volumes. Cells at least h wide.
+  void build(const Box<D, T>& box, std::span<const VecT> x, std::span<const std::uint8_t> kind, T vf,
+             std::span<const VecT> grains, std::span<const T> grain_volume, T h) {
     check::positive("voidage cell", h);
     check::positive("fluid particle volume", vf);
     if (grains.size() != grain_volume.size())
       throw InvalidParameter("grain volumes", fmt::format("{}", grain_volume.size()), fmt::format("{} (grains)", grains.size()));
+    if (x.size() != kind.size())
+      throw InvalidParameter("particle kinds", fmt::format("{}", kind.size()), fmt::format("{} (particles)", x.size()));
     box_ = box;
     vf_ = vf;
     std::size_t total = 1;
@@ -47,7 +50,8 @@ public:
     }
     fluid_count_.assign(total, 0);
     solid_.assign(total, T(0));
-    for (const VecT& x : fluid) ++fluid_count_[cell_of(x)];
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) ++fluid_count_[cell_of(x[i])];
     grain_cell_.resize(grains.size());
     for (std::size_t s = 0; s < grains.size(); ++s) {
       grain_cell_[s] = cell_of(grains[s]);

@@ -257,14 +257,10 @@ struct VolumeFraction {
       sum_v_.assign(ng, T(0));
       sum_u_.assign(ng, VecT::Zero());
       if (hindered) {
-        const auto& xf = fs.template get<demps::field::Position>();
-        const auto& kind = fs.template get<mps::field::Kind>();
-        fluid_x_.clear();
-        for (std::size_t i = 0; i < nf; ++i)
-          if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) fluid_x_.push_back(xf[i]);
         grain_volume_.resize(ng);
         for (std::size_t s = 0; s < ng; ++s) grain_volume_[s] = ball_volume<D, T>(rg[s]);
-        cells_.build(fluid.box(), std::span<const VecT>(fluid_x_), vf,
+        cells_.build(fluid.box(), std::span<const VecT>(fs.template get<demps::field::Position>()),
+                     std::span<const std::uint8_t>(fs.template get<mps::field::Kind>()), vf,
                      std::span<const VecT>(gs.template get<dem::field::Position>()), std::span<const T>(grain_volume_),
                      p_.voidage_cell > T(0) ? p_.voidage_cell : T(3) * fp.l0);
       }
@@ -300,7 +296,6 @@ struct VolumeFraction {
     std::vector<std::uint8_t> take_;
     std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
     std::vector<T> sum_v_, grain_volume_;
-    std::vector<VecT> fluid_x_;
     CellConcentration<D, T> cells_;
     std::vector<T> row_rho_;
     std::vector<std::int64_t> row_id_, index_of_id_;
