@@ -50,6 +50,25 @@ TEMPLATE_TEST_CASE("kernel derivatives agree with central finite differences", "
   }
 }
 
+TEMPLATE_TEST_CASE("w'/r and the radial Laplacian: a kernel's own members agree with the composed forms", "[kernel]",
+                   (Wendland<2, double>), (Wendland<3, double>), (Wendland<2, float>), (Wendland<3, float>),
+                   (KoshizukaOka<2, double>), (KoshizukaOka<3, double>)) {
+  using T = typename TestType::scalar;
+  constexpr int D = TestType::dim;
+  const T re = T(0.031);
+  const TestType k(re);
+  const T tol = std::is_same_v<T, float> ? T(2e-6) : T(1e-14);
+  for (int s = 1; s <= 200; ++s) {
+    const T r = re * T(s) / T(200);  // to r = re, where every form must give 0
+    const T dwr = k.dw(r) / r, lap = k.d2w(r) + T(D - 1) * k.dw(r) / r;
+    const T scale1 = std::abs(dwr) + T(1) / (re * re), scale2 = std::abs(lap) + T(1) / (re * re);
+    CHECK(std::abs(kernel::dw_over_r(k, r) - dwr) <= tol * scale1);
+    CHECK(std::abs(kernel::radial_laplacian(k, r) - lap) <= tol * scale2);
+  }
+  CHECK(kernel::dw_over_r(k, re) == T(0));
+  CHECK(kernel::radial_laplacian(k, T(1.5) * re) == T(0));
+}
+
 TEMPLATE_TEST_CASE("Wendland is C2 at the support edge and flat at the centre", "[kernel]", (Wendland<2, double>),
                    (Wendland<3, float>), (Wendland<3, double>)) {
   using T = typename TestType::scalar;

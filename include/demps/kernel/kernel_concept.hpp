@@ -23,4 +23,26 @@ concept Kernel = requires(const K k, typename K::scalar r) {
 template <template <int, class> class K>
 concept KernelTemplate = Kernel<K<3, double>> && Kernel<K<2, float>>;
 
+/// w'(r) / r, the radial factor of grad w = (w'/r) r_vec that the rate of the number density and the
+/// neighbour-asymmetry test use. A kernel may provide it as a member (Wendland's is a polynomial in q, no
+/// division); otherwise it is k.dw(r) / r. r > 0.
+template <Kernel K>
+typename K::scalar dw_over_r(const K& k, typename K::scalar r) noexcept {
+  if constexpr (requires { { k.dw_over_r(r) } -> std::same_as<typename K::scalar>; })
+    return k.dw_over_r(r);
+  else
+    return k.dw(r) / r;
+}
+
+/// The radial Laplacian of the kernel, w''(r) + (D - 1) w'(r) / r, what the HL Laplacian (eq. 12) is built
+/// from. A kernel may provide it as a member; otherwise it is composed from d2w and dw. r > 0.
+template <Kernel K>
+typename K::scalar radial_laplacian(const K& k, typename K::scalar r) noexcept {
+  using T = typename K::scalar;
+  if constexpr (requires { { k.radial_laplacian(r) } -> std::same_as<T>; })
+    return k.radial_laplacian(r);
+  else
+    return k.d2w(r) + T(K::dim - 1) * k.dw(r) / r;
+}
+
 }  // namespace demps::kernel

@@ -49,7 +49,7 @@ LatticeReference<typename K::scalar> lattice_reference(const K& k, typename K::s
         const T w = k.w(r);
         n0 += w;
         r2w += static_cast<long double>(r) * r * w;
-        const T lap = k.d2w(r) + T(D - 1) * k.dw(r) / r;
+        const T lap = kernel::radial_laplacian(k, r);
         lap_r2 += static_cast<long double>(r) * r * lap;
         lap_pos_r2 += static_cast<long double>(r) * r * std::max(lap, T(0));
         mdw_r += -static_cast<long double>(k.dw(r)) * r;

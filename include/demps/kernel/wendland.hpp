@@ -37,6 +37,19 @@ public:
     const T a = T(1) - q;
     return T(-20) * a * a * (T(1) - T(4) * q) * inv_re_ * inv_re_;
   }
+  /// w'/r = -20 (1 - q)^3 / re^2: a polynomial, no division (kernel_concept.hpp, dw_over_r).
+  T dw_over_r(T r) const noexcept {
+    if (!(r < re_)) return T(0);
+    const T a = T(1) - r * inv_re_;
+    return T(-20) * a * a * a * inv_re_ * inv_re_;
+  }
+  /// w'' + (D - 1) w'/r = -20 (1 - q)^2 (D - (D + 3) q) / re^2 (kernel_concept.hpp, radial_laplacian).
+  T radial_laplacian(T r) const noexcept {
+    if (!(r < re_)) return T(0);
+    const T q = r * inv_re_;
+    const T a = T(1) - q;
+    return T(-20) * a * a * (T(D) - T(D + 3) * q) * inv_re_ * inv_re_;
+  }
 
 private:
   T re_, inv_re_;

@@ -334,7 +334,7 @@ public:
             const VecT du = u[j] - ui;
             if constexpr (Compensation::active) {
               n_sum += kernel_.w(r);
-              rate_sum += kernel_.dw(r) / r * d.dot(du);
+              rate_sum += kernel::dw_over_r(kernel_, r) * d.dot(du);
             }
             if (viscous) lap += laplacian_.coefficient(kernel_, r) * du;
           });

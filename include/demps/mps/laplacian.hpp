@@ -65,7 +65,7 @@ public:
   }
   template <kernel::Kernel K>
   T coefficient(const K& k, T r) const noexcept {
-    return (k.d2w(r) + T(D - 1) * k.dw(r) / r) * scale_;  // eq. (12), consistent and lattice-normalised
+    return kernel::radial_laplacian(k, r) * scale_;  // eq. (12), consistent and lattice-normalised
   }
 
 private:
@@ -87,7 +87,7 @@ public:
   }
   template <kernel::Kernel K>
   T coefficient(const K& k, T r) const noexcept {
-    return std::max(T(0), k.d2w(r) + T(D - 1) * k.dw(r) / r) * scale_;
+    return std::max(T(0), kernel::radial_laplacian(k, r)) * scale_;
   }
 
 private:

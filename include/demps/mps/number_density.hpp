@@ -40,7 +40,7 @@ void number_density_rate(const K& k, const PairView<D, T>& v, std::span<const Ve
     const Vec<D, T> ui = u[std::size_t(i)];
     T s = 0;
     v.for_each_neighbor(std::size_t(i), k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-      s += k.dw(r) / r * d.dot(u[j] - ui);
+      s += kernel::dw_over_r(k, r) * d.dot(u[j] - ui);
     });
     rate[std::size_t(i)] = s;
   }
@@ -63,7 +63,7 @@ void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<cons
       const Vec<D, T> ui = u[i];
       v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
         s += k.w(r);
-        q += k.dw(r) / r * d.dot(u[j] - ui);
+        q += kernel::dw_over_r(k, r) * d.dot(u[j] - ui);
       });
     }
     n[i] = s;
