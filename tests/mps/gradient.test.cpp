@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <random>
 
 using namespace demps;
 
@@ -118,4 +119,58 @@ TEST_CASE("stabilised GC: exact for linear fields in the regular interior, stand
   }
   CHECK(inner > 0);
   CHECK(near_surface >= 4 * 16);  // the surface row and the three rows within re = 3.1 l0 below it
+}
+
+TEMPLATE_TEST_CASE_SIG("one-pass gradients equal the two-pass minimum-pressure sums on a rough field with dummies",
+                       "[mps][gradient]", ((int D), D), (2), (3)) {
+  // The schemes traverse the neighbours once and form sum (p_j - p^_i) r w / r^2 as
+  // sum (p_j - p_i) r w / r^2 + (p_i - p^_i) sum r w / r^2 (gradient.hpp, detail::PairSums). Checked here
+  // against the direct two passes (p^_i first, then the sum) on a field that is not linear and jumps, next
+  // to dummies whose pressure must not enter the minimum.
+  using T = double;
+  const T l0 = 0.01, re = 3.1 * l0;
+  auto L = test::make_lattice<D, T>(D == 2 ? 14 : 9, l0, T(0.2), re);
+  for (std::size_t i = 0; i < L.x.size(); ++i)
+    if (L.x[i][1] < 1.5 * l0) L.kind[i] = std::uint8_t(mps::ParticleKind::Dummy);
+  const kernel::Wendland<D, T> k(re);
+  const auto ref = kernel::lattice_reference(k, l0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<T> noise(-50, 50);
+  std::vector<T> p(L.x.size());
+  std::vector<std::uint8_t> surface(L.x.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p[i] = L.kind[i] ? T(-1e6) : T(1000) * T(9.81) * (T(0.15) - L.x[i][1]) + noise(rng);
+    surface[i] = L.x[i][1] > T(D == 2 ? 12.5 : 7.5) * l0 ? 1 : 0;
+  }
+  const auto v = L.view();
+  const T scale = T(D) / ref.n0;
+  std::vector<Vec<D, T>> g_std(p.size()), g_gcm(p.size());
+  mps::StandardGradient<D, T>(ref).gradient(k, v, std::span<const T>(p), std::span<const std::uint8_t>(surface), std::span<Vec<D, T>>(g_std));
+  mps::StabilizedCorrectedGradient<D, T>(ref).gradient(k, v, std::span<const T>(p), std::span<const std::uint8_t>(surface), std::span<Vec<D, T>>(g_gcm));
+  int fluid = 0, corrected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (L.kind[i] != std::uint8_t(mps::ParticleKind::Fluid)) continue;
+    ++fluid;
+    T pmin = p[i];
+    bool in = !surface[i];
+    Mat<D, T> M = Mat<D, T>::Zero();
+    v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
+      if (L.kind[j] == std::uint8_t(mps::ParticleKind::Dummy)) return;
+      pmin = std::min(pmin, p[j]);
+      in = in && !surface[j];
+      M += k.w(r) / (r * r) * d * d.transpose();
+    });
+    Vec<D, T> s = Vec<D, T>::Zero();
+    v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
+      if (L.kind[j] != std::uint8_t(mps::ParticleKind::Dummy)) s += (p[j] - pmin) * k.w(r) / (r * r) * d;
+    });
+    const Vec<D, T> g = scale * s;
+    const T tol = 1e-12 * (T(1000) * T(9.81) + T(1e4));  // round-off against |grad p| ~ rho g + the noise
+    CHECK((g_std[i] - g).norm() < tol);
+    const Vec<D, T> want = in ? Vec<D, T>(mps::CorrectedGradient<D, T>::correction(Mat<D, T>(scale * M)) * g) : g;
+    CHECK((g_gcm[i] - want).norm() < tol);
+    corrected += in ? 1 : 0;
+  }
+  CHECK(fluid > 50);
+  CHECK(corrected > 0);
 }

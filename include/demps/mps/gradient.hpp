@@ -61,32 +61,39 @@ void for_fluid_particles(const PairView<D, T>& v, std::span<Vec<D, T>> out, G&& 
 }  // namespace detail
 
 namespace detail {
-/// min(p_i, p_j) over i and its pressure-carrying neighbours.
-template <int D, Scalar T, kernel::Kernel K>
-T local_min_pressure(const K& k, const PairView<D, T>& v, std::span<const T> p, std::size_t i) {
-  T pmin = p[i];
-  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>&, T) {
-    if (carries_pressure(v.kind_of(j))) pmin = std::min(pmin, p[j]);
-  });
-  return pmin;
-}
-/// sum (p_j - p_ref) r_ij w_ij / r_ij^2 over the pressure-carrying neighbours of i (unscaled).
-template <int D, Scalar T, kernel::Kernel K>
-Vec<D, T> pressure_pair_sum(const K& k, const PairView<D, T>& v, std::span<const T> p, std::size_t i, T p_ref) {
-  Vec<D, T> g = Vec<D, T>::Zero();
-  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-    if (carries_pressure(v.kind_of(j))) g += (p[j] - p_ref) * k.w(r) / (r * r) * d;
-  });
-  return g;
-}
-/// The GC moment matrix (D/n0) sum r_ij (x) r_ij w_ij / r_ij^2 over the pressure-carrying neighbours.
-template <int D, Scalar T, kernel::Kernel K>
-Mat<D, T> gc_moment(const K& k, const PairView<D, T>& v, std::size_t i, T scale) {
+/// What one traversal of i's pressure-carrying neighbours gives every gradient scheme (c_ij = w_ij / r_ij^2):
+///   dp = sum (p_j - p_i) c_ij r_ij,  c = sum c_ij r_ij,  p_min = min(p_i, p_j),
+///   M = sum c_ij r_ij (x) r_ij (Moment only),  inner = no surface flag on i or a neighbour (Moment only).
+/// The minimum-pressure sum follows without a second pass:
+///   sum (p_j - p_min) c_ij r_ij = dp + (p_i - p_min) c
+/// (min_pressure_sum). Differences to p_i keep the summands small (rho g l0 against rho g H).
+template <int D, Scalar T>
+struct PairSums {
+  Vec<D, T> dp = Vec<D, T>::Zero(), c = Vec<D, T>::Zero();
+  T p_i = 0, p_min = 0;
   Mat<D, T> M = Mat<D, T>::Zero();
+  bool inner = true;
+  Vec<D, T> min_pressure_sum() const { return dp + (p_i - p_min) * c; }
+};
+
+template <bool Moment, int D, Scalar T, kernel::Kernel K>
+PairSums<D, T> pair_sums(const K& k, const PairView<D, T>& v, std::span<const T> p,
+                         std::span<const std::uint8_t> surface, std::size_t i) {
+  PairSums<D, T> s;
+  s.p_i = s.p_min = p[i];
+  if constexpr (Moment) s.inner = !surface[i];
   v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-    if (carries_pressure(v.kind_of(j))) M.noalias() += k.w(r) / (r * r) * d * d.transpose();
+    if (!carries_pressure(v.kind_of(j))) return;
+    const T c = k.w(r) / (r * r);
+    s.dp += ((p[j] - s.p_i) * c) * d;
+    s.c += c * d;
+    s.p_min = std::min(s.p_min, p[j]);
+    if constexpr (Moment) {
+      s.M.noalias() += c * d * d.transpose();
+      s.inner = s.inner && !surface[j];
+    }
   });
-  return scale * M;
+  return s;
 }
 }  // namespace detail
 
@@ -102,7 +109,7 @@ public:
   void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t>,
                 std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      return Vec<D, T>(scale_ * detail::pressure_pair_sum(k, v, p, i, detail::local_min_pressure(k, v, p, i)));
+      return Vec<D, T>(scale_ * detail::pair_sums<false>(k, v, p, {}, i).min_pressure_sum());
     });
   }
 
@@ -119,12 +126,14 @@ public:
   static constexpr T gc_min_eigenvalue = T(0.05);
   explicit CorrectedGradient(const kernel::LatticeReference<T>& ref) : scale_(T(D) / ref.n0) {}
 
-  /// Eq. (14) as printed (p_j - p_i), everywhere. The surface flags are not used.
+  /// Eq. (14) as printed (p_j - p_i), everywhere. The surface flags are not used (pair_sums reads them for
+  /// its `inner`, which this scheme ignores).
   template <kernel::Kernel K>
-  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t>,
+  void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t> surface,
                 std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      return Vec<D, T>(scale_ * correction(detail::gc_moment(k, v, i, scale_)) * detail::pressure_pair_sum(k, v, p, i, p[i]));
+      const auto sums = detail::pair_sums<true>(k, v, p, surface, i);
+      return Vec<D, T>(scale_ * correction(Mat<D, T>(scale_ * sums.M)) * sums.dp);
     });
   }
 
@@ -164,21 +173,10 @@ public:
   void gradient(const K& k, const PairView<D, T>& v, std::span<const T> p, std::span<const std::uint8_t> surface,
                 std::span<Vec<D, T>> out) const {
     detail::for_fluid_particles(v, out, [&](std::size_t i) {
-      // one pass for what does not depend on the reference pressure (the local minimum, the surface test,
-      // the moment matrix: the same sums, in the same order, as local_min_pressure, inner and gc_moment),
-      // a second for the pressure sum that does
-      T pmin = p[i];
-      bool in = !surface[i];
-      Mat<D, T> M = Mat<D, T>::Zero();
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
-        if (!detail::carries_pressure(v.kind_of(j))) return;
-        pmin = std::min(pmin, p[j]);
-        in = in && !surface[j];
-        M.noalias() += k.w(r) / (r * r) * d * d.transpose();
-      });
-      const Vec<D, T> g = scale_ * detail::pressure_pair_sum(k, v, p, i, pmin);
-      if (!in) return g;
-      return Vec<D, T>(CorrectedGradient<D, T>::correction(Mat<D, T>(scale_ * M)) * g);
+      const auto sums = detail::pair_sums<true>(k, v, p, surface, i);  // one traversal (detail::PairSums)
+      const Vec<D, T> g = scale_ * sums.min_pressure_sum();
+      if (!sums.inner) return g;
+      return Vec<D, T>(CorrectedGradient<D, T>::correction(Mat<D, T>(scale_ * sums.M)) * g);
     });
   }
 
