@@ -37,6 +37,19 @@ struct PairView {
       f(j, d, std::sqrt(r2));
     }
   }
+
+  /// The same pairs as for_each_neighbor, for passes that need no distance: f(j) only, no square root.
+  template <class F>
+  void for_each_neighbor_index(std::size_t i, T re, F&& f) const {
+    const Vec<D, T> xi = x[i];
+    const T re2 = re * re;
+    for (const Index jj : list.of(static_cast<Index>(i))) {
+      const auto j = static_cast<std::size_t>(jj);
+      const T r2 = box.nearest_image(x[j] - xi).squaredNorm();
+      if (r2 >= re2 || r2 == T(0)) continue;
+      f(j);
+    }
+  }
 };
 
 }  // namespace demps::mps

@@ -61,7 +61,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
     const auto i = std::size_t(sys.particle[std::size_t(r)]);
     Index c = 1;  // the diagonal
     if (!surface[i])  // (a stable layout's surface row is the diagonal alone)
-      v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T) { c += sys.row_of[j] >= 0 && !surface[j] ? 1 : 0; });
+      v.for_each_neighbor_index(i, re, [&](std::size_t j) { c += sys.row_of[j] >= 0 && !surface[j] ? 1 : 0; });
     sys.row_nnz[std::size_t(r)] = c;
   }
   PpeMatrix<T>& A = sys.A;
