@@ -101,10 +101,16 @@ TEST_CASE("3D: grains resting on the floor and on each other in still water feel
   // tank's centre lines, and a 3 x 3 layer in its hollows, resting on the grains below. Each grain's fluid
   // force, averaged over the last two thirds of 1 s, must be Archimedes' buoyancy alone. Measured
   // 2026-12-13: vertical 0.996-1.002 x buoyancy, horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
+  // Both pressure shares (coupling::PressureShare): in still water they must agree.
   using Tank = test::CoupledTank<3, coupling::VolumeFraction, dem::LockedRotation, dem::FluidForcing,
                                  mps::EnhancedFluid<3, double>>;
+  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore);
+  INFO("pressure share " << (share == coupling::PressureShare::pore ? "pore" : "mixture"));
   const double l0 = 0.0035, w = 10 * l0, r = l0 / 2, d = 2 * r, s = 1.54;
   Tank c(l0, w, w);
+  coupling::VolumeFractionParams<double> vp;
+  vp.pressure_share = share;
+  c.solver.scheme() = Tank::Solver::scheme_type(vp);
   int grains = 0;
   for (int layer = 0; layer < 2; ++layer)
     for (int a = 0; a < 4 - layer; ++a)

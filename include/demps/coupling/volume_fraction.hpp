@@ -9,6 +9,9 @@
 //  and the mixture carries the liquid's weight only: the extra acceleration (rho_l / rho_i - 1) g makes
 //  rho_i Du/Dt = -grad p + mu_i lap u + rho_l g, so that the pressure is the liquid's and the grains' weight
 //  goes through the DEM (eq. 6 with the mixture density would make a resting bed weightless).
+//  PressureShare::pore solves the fluid with rho_i / (1 - phi_i) instead, so that the fluid particle keeps
+//  the pore share of -grad p + mu lap u + rho_l g and the grains' share is the reaction of their F_s: the
+//  downslope budget of an inclined channel closes (docs/theory/coupling.md, "The pressure share").
 //
 //  Momentum exchange (MomentumExchange): `drag` (default) relaxes the relative velocity of each grain and
 //  the mixture around it with the grain's drag response time and gives the mixture the reaction; the grain
@@ -32,6 +35,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace demps::coupling {
@@ -61,6 +65,21 @@ enum class Hindrance {
   di_felice,
 };
 
+/// Which share of the pressure and viscous force, and of the liquid weight, the fluid particle keeps
+/// (docs/theory/coupling.md, "The pressure share and the downslope budget").
+enum class PressureShare {
+  /// The mixture particle feels the whole -grad p + mu lap u and the liquid weight of its whole volume, and
+  /// the grains in it feel -grad p + mu lap u over their overlap as well. Exact in still water; in a flow
+  /// without a pressure gradient along g's component (the periodic inclined channel) the liquid weight of
+  /// the grains' volume has no pressure to cancel it, and it reaches the grains through the drag: a bed
+  /// grain gets rho_l g sin(theta) V_s / c downslope instead of the pore water's rho_l g sin(theta) V_s (1 - c) / c.
+  mixture,
+  /// The fluid particle keeps the pore share (1 - phi_i) of -grad p + mu lap u + rho_l g, the grains take
+  /// the rest (the reaction of what they feel): the fluid solves with rho_i / (1 - phi_i) (floor
+  /// min_pore_fraction on 1 - phi_i); the drag exchange still moves the mixture mass rho_i V_i.
+  pore,
+};
+
 /// Runtime parameters of the volume-fraction coupling.
 template <class T>
 struct VolumeFractionParams {
@@ -74,6 +93,9 @@ struct VolumeFractionParams {
   T solid_viscosity = T(-1);
   /// Scale each grain's overlaps so that it projects exactly its own volume (projection.hpp).
   bool conserve_volume = true;
+  PressureShare pressure_share = PressureShare::mixture;
+  /// PressureShare::pore: the smallest 1 - phi_i the fluid's density is divided by, in (0, 1].
+  T min_pore_fraction = T(0.1);
 };
 
 /// Per-step numbers of the projection, for diagnostics.
@@ -103,11 +125,17 @@ struct VolumeFraction {
     explicit bind(const Parameters& p) : p_(p) {
       if (!(p.solid_viscosity < T(0))) check::non_negative("coupling.solid_viscosity", p.solid_viscosity);
       check::finite("coupling.voidage_cell", p.voidage_cell);
+      check::in_left_open("coupling.min_pore_fraction", p.min_pore_fraction, T(0), T(1));
     }
 
     const Parameters& parameters() const noexcept { return p_; }
     const OverlapList<D, T>& overlaps() const noexcept { return list_; }
     const ProjectionStats<T>& last_projection() const noexcept { return stats_; }
+    /// The last projection's mixture density (eq. 3) per fluid row, and the particle id of each row (the
+    /// fluid step may re-sort its particles afterwards). With PressureShare::pore the fluid's own density
+    /// field holds rho_i / (1 - phi_i) instead; this is the mass per volume.
+    std::span<const T> mixture_density() const noexcept { return mix_rho_; }
+    std::span<const std::int64_t> projected_ids() const noexcept { return row_id_; }
     double seconds() const noexcept { return seconds_; }
 
     /// Projection of the grains onto the fluid particles (eqs. 3-5). Returns the extra fluid acceleration
@@ -142,6 +170,7 @@ struct VolumeFraction {
       accel_.assign(std::size_t(max_id + 1), VecT::Zero());
       row_id_.resize(nf);
       row_rho_.resize(nf);
+      mix_rho_.resize(nf);
       row_u_.resize(nf);
       row_x_.resize(nf);
       entry_u_.resize(list_.entries());
@@ -152,7 +181,7 @@ struct VolumeFraction {
         const T phi = list_.fraction[i];
         const auto kb = std::size_t(list_.offsets[i]), ke = std::size_t(list_.offsets[i + 1]);
         if (kb == ke) {  // pure liquid (reset: the fields keep last step's mixture values)
-          rho[i] = rho_l;
+          rho[i] = mix_rho_[i] = rho_l;
           mu[i] = mu_l;
           continue;
         }
@@ -170,7 +199,9 @@ struct VolumeFraction {
           solid_mass += rho_s * frac;
           solid_velocity += frac * us;
         }
-        rho[i] = rho_l * (T(1) - phi) + solid_mass;        // eq. (3)
+        mix_rho_[i] = rho_l * (T(1) - phi) + solid_mass;  // eq. (3)
+        rho[i] = p_.pressure_share == PressureShare::pore ? mix_rho_[i] / std::max(T(1) - phi, p_.min_pore_fraction)
+                                                          : mix_rho_[i];
         mu[i] = mu_l * (T(1) - phi) + mu_s * phi;          // eq. (4)
         if (p_.exchange == MomentumExchange::projection)
           uf[i] = (T(1) - phi) * uf[i] + solid_velocity;   // eq. (5)
@@ -243,7 +274,6 @@ struct VolumeFraction {
     void exchange_drag(Fluid& fluid, Grains& grains) {
       auto& fs = fluid.particles();
       auto& uf = fs.template get<demps::field::Velocity>();
-      const auto& rho = fs.template get<mps::field::Density>();
       const auto& gs = grains.storage();
       const auto& vg = gs.template get<dem::field::Velocity>();
       const auto& rg = gs.template get<dem::field::Radius>();
@@ -285,7 +315,7 @@ struct VolumeFraction {
       for (std::size_t i = 0; i < nf; ++i)
         for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
           const auto s = std::size_t(list_.grain[k]);
-          uf[i] -= (list_.volume[k] / sum_v_[s]) / (vf * rho[i]) * drag_impulse_[s];
+          uf[i] -= (list_.volume[k] / sum_v_[s]) / (vf * mix_rho_[i]) * drag_impulse_[s];
         }
     }
 
@@ -297,7 +327,7 @@ struct VolumeFraction {
     std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
     std::vector<T> sum_v_, grain_volume_;
     CellConcentration<D, T> cells_;
-    std::vector<T> row_rho_;
+    std::vector<T> row_rho_, mix_rho_;  // the density the fluid solves with; the mixture's (eq. 3)
     std::vector<std::int64_t> row_id_, index_of_id_;
     double seconds_ = 0;
   };
