@@ -56,13 +56,22 @@ typename Grains::LawParameters settling_contact(double stiffness) {
   return lp;
 }
 
-/// --hindrance (coupling::Hindrance) for the coupled examples: the flag, the setting each value names, and back.
-inline void add_hindrance_flag(io::CommandLine& cli, std::string& target) {
-  cli.add("--hindrance", target, "drag among other grains (coupling::Hindrance; docs/theory/coupling.md)")
+/// The coupling's model flags of the coupled examples: --hindrance (coupling::Hindrance) and
+/// --pressure-share (coupling::PressureShare), their settings, and back to the flag values for the summary.
+struct CouplingFlags {
+  std::string hindrance = "none", pressure_share = "mixture";
+};
+inline void add_coupling_flags(io::CommandLine& cli, CouplingFlags& f) {
+  cli.add("--hindrance", f.hindrance, "drag among other grains (coupling::Hindrance; docs/theory/coupling.md)")
       .one_of({"none", "di-felice"});
+  cli.add("--pressure-share", f.pressure_share,
+          "the fluid particle's share of pressure, viscous force and liquid weight (coupling::PressureShare)")
+      .one_of({"mixture", "pore"});
 }
-inline coupling::Hindrance hindrance_of(const std::string& flag) {
-  return flag == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
+template <class T>
+void apply_coupling_flags(const CouplingFlags& f, coupling::VolumeFractionParams<T>& vp) {
+  vp.hindrance = f.hindrance == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
+  vp.pressure_share = f.pressure_share == "pore" ? coupling::PressureShare::pore : coupling::PressureShare::mixture;
 }
 inline std::string hindrance_flag(coupling::Hindrance h) { return h == coupling::Hindrance::di_felice ? "di-felice" : "none"; }
 
@@ -136,6 +145,9 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
     const coupling::Hindrance h = s.scheme().parameters().hindrance;
     r.parameter("hindrance", hindrance_flag(h));
     if (h != coupling::Hindrance::none) r.variant += " + " + hindrance_flag(h);
+    const bool pore = s.scheme().parameters().pressure_share == coupling::PressureShare::pore;
+    r.parameter("pressure_share", std::string(pore ? "pore" : "mixture"));
+    if (pore) r.variant += " + pore-share";
   }
   return r;
 }

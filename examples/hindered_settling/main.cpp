@@ -35,7 +35,8 @@ using namespace demps;
 
 namespace {
 struct Options {
-  std::string out = "out/hindered_settling", variant = "enhanced", hindrance = "none";
+  std::string out = "out/hindered_settling", variant = "enhanced";
+  examples::CouplingFlags coupling;
   double concentration = 0.1, s = 1.54, d = 0.0035, l0 = 0.0035, width_d = 10, depth_d = 80;
   double settle_time = 1.0, window_start = 0.15, end_time = 0.4, band_lo_d = 15, band_hi_d = 45;
   double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
@@ -64,7 +65,7 @@ void run(const Options& o) {
   gp.gravity = fp.gravity;
   const auto lp = examples::settling_contact<Grains>(o.stiffness);
   coupling::VolumeFractionParams<T> vp;
-  vp.hindrance = examples::hindrance_of(o.hindrance);
+  examples::apply_coupling_flags(o.coupling, vp);
   Solver solver(box, fp, gp, lp, vp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
@@ -183,7 +184,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--nu", o.nu, "kinematic viscosity of the water [m2/s]").greater_than(0.0).at_most(1.0);
   cli.add("--stiffness", o.stiffness, "grain contact stiffness [N/m]").greater_than(0.0).at_most(1e9);
   cli.add("--seed", o.seed, "seed of the lattice jitter").range(0, 1 << 30);
-  examples::add_hindrance_flag(cli, o.hindrance);
+  examples::add_coupling_flags(cli, o.coupling);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--threads", o.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", o.vtk, "write VTK (<out>/fluid.pvd, <out>/grains.pvd)");

@@ -32,6 +32,7 @@ using namespace demps;
 namespace {
 struct Options {
   std::string out = "out/settling", variant = "enhanced", rotation = "free";
+  examples::CouplingFlags coupling;
   double s = 1.54, d = 0.0035, l0 = 0.0035, end_time = 0.6, settle_time = 1.0, width_d = 10, depth_d = 40, release_d = 6;
   double nu = 1e-6, stiffness = 1e3, vtk_every = 0.02;
   int threads = 0;
@@ -58,7 +59,9 @@ void run(const Options& o) {
   typename Grains::Parameters gp;
   gp.gravity = fp.gravity;
   const auto lp = examples::settling_contact<Grains>(o.stiffness);
-  Solver solver(box, fp, gp, lp);
+  coupling::VolumeFractionParams<T> vp;
+  examples::apply_coupling_flags(o.coupling, vp);
+  Solver solver(box, fp, gp, lp, vp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
   scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
@@ -164,6 +167,7 @@ int main_impl(int argc, char** argv) {
   Options o;
   io::CommandLine cli("settling", "one grain settling in still water: terminal velocity against Ferguson & Church");
   cli.add("--out", o.out, "output directory");
+  examples::add_coupling_flags(cli, o.coupling);
   cli.add("--s", o.s, "grain specific density rho_s / rho_l").greater_than(0.0).at_most(20.0);
   cli.add("--d", o.d, "grain diameter [m]").greater_than(0.0).at_most(0.1);
   cli.add("--l0", o.l0, "fluid particle spacing [m]").greater_than(0.0).at_most(0.1);

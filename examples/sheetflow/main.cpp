@@ -24,7 +24,8 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", hindrance = "none";
+  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto";
+  examples::CouplingFlags coupling;
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
   double end_time = 8, sample_start = -1, sample_every = 0.01, settle_time = 0.4;
@@ -113,7 +114,7 @@ void run(const Options& o) {
   gp.dt_ratio = o.dem_dt_ratio;
   gp.initial_overlap = dem::InitialOverlap::relax;  // a bed poured for a short time may still be compressed
   coupling::VolumeFractionParams<double> vp;
-  vp.hindrance = examples::hindrance_of(o.hindrance);
+  examples::apply_coupling_flags(o.coupling, vp);
   Solver solver(tank.domain(), fp, gp, lp, vp);
   auto& fluid = solver.fluid();
   auto& grains = solver.grains();
@@ -314,7 +315,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--side-visible-fraction", o.side_fraction,
           "eq. (24) counts a grain whose centre shows and at least this share of its disc (0: the centre alone)")
       .at_least(0.0).at_most(1.0);
-  examples::add_hindrance_flag(cli, o.hindrance);
+  examples::add_coupling_flags(cli, o.coupling);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
           "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")
