@@ -27,6 +27,18 @@ struct PairView {
   /// Fluid::min_initial_separation; DS keeps pairs apart during the run, nothing reports one that forms).
   template <class F>
   void for_each_neighbor(std::size_t i, T re, F&& f) const {
+    visit<true>(i, re, f);
+  }
+
+  /// The same pairs as for_each_neighbor, for passes that need no distance: f(j) only, no square root.
+  template <class F>
+  void for_each_neighbor_index(std::size_t i, T re, F&& f) const {
+    visit<false>(i, re, f);
+  }
+
+private:
+  template <bool WithDistance, class F>
+  void visit(std::size_t i, T re, F& f) const {
     const Vec<D, T> xi = x[i];
     const T re2 = re * re;
     for (const Index jj : list.of(static_cast<Index>(i))) {
@@ -34,20 +46,10 @@ struct PairView {
       const Vec<D, T> d = box.nearest_image(x[j] - xi);  // positions are wrapped after every move
       const T r2 = d.squaredNorm();
       if (r2 >= re2 || r2 == T(0)) continue;
-      f(j, d, std::sqrt(r2));
-    }
-  }
-
-  /// The same pairs as for_each_neighbor, for passes that need no distance: f(j) only, no square root.
-  template <class F>
-  void for_each_neighbor_index(std::size_t i, T re, F&& f) const {
-    const Vec<D, T> xi = x[i];
-    const T re2 = re * re;
-    for (const Index jj : list.of(static_cast<Index>(i))) {
-      const auto j = static_cast<std::size_t>(jj);
-      const T r2 = box.nearest_image(x[j] - xi).squaredNorm();
-      if (r2 >= re2 || r2 == T(0)) continue;
-      f(j);
+      if constexpr (WithDistance)
+        f(j, d, std::sqrt(r2));
+      else
+        f(j);
     }
   }
 };
