@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -103,4 +104,29 @@ TEST_CASE("pressure share: downslope, fluid and grains together carry the water'
   CHECK(pore.total_x == Approx(pore.pore_weight_x).epsilon(1e-3));
   CHECK(mixture.total_x == Approx(mixture.full_weight_x).epsilon(1e-3));
   CHECK(mixture.full_weight_x > 1.2 * mixture.pore_weight_x);  // the setup tells the two apart
+}
+
+TEST_CASE("pressure share: bad coupling parameters are refused by name", "[coupling][pressure_share][errors]") {
+  using Fluid = mps::EnhancedFluid<3, double>;
+  using Grains = dem::Grains<3, double, dem::LinearSpringDashpot<dem::ConstantFriction>, dem::LockedRotation, dem::FluidForcing>;
+  using Bind = coupling::VolumeFraction::bind<Fluid, Grains>;
+  auto message = [](const coupling::VolumeFractionParams<double>& p) {
+    try {
+      Bind b(p);
+    } catch (const InvalidParameter& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  coupling::VolumeFractionParams<double> p;
+  CHECK(message(p).empty());
+  p.min_pore_fraction = 0;
+  CHECK(message(p).find("coupling.min_pore_fraction") != std::string::npos);
+  p.min_pore_fraction = 1.5;
+  CHECK(message(p).find("coupling.min_pore_fraction") != std::string::npos);
+  p.min_pore_fraction = 0.1;
+  p.pressure_share = coupling::PressureShare::pore;
+  CHECK(message(p).empty());
+  p.exchange = coupling::MomentumExchange::projection;
+  CHECK(message(p).find("coupling.pressure_share") != std::string::npos);
 }

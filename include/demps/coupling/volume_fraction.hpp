@@ -126,6 +126,9 @@ struct VolumeFraction {
       if (!(p.solid_viscosity < T(0))) check::non_negative("coupling.solid_viscosity", p.solid_viscosity);
       check::finite("coupling.voidage_cell", p.voidage_cell);
       check::in_left_open("coupling.min_pore_fraction", p.min_pore_fraction, T(0), T(1));
+      if (p.pressure_share == PressureShare::pore && p.exchange == MomentumExchange::projection)
+        throw InvalidParameter("coupling.pressure_share", "pore with exchange = projection",
+                               "mixture (the projection exchange moves the fluid's own density as the mixture mass)");
     }
 
     const Parameters& parameters() const noexcept { return p_; }

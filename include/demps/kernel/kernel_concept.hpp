@@ -23,8 +23,7 @@ concept Kernel = requires(const K k, typename K::scalar r) {
 template <template <int, class> class K>
 concept KernelTemplate = Kernel<K<3, double>> && Kernel<K<2, float>>;
 
-/// w'(r) / r, the radial factor of grad w = (w'/r) r_vec that the rate of the number density and the
-/// neighbour-asymmetry test use. A kernel may provide it as a member (Wendland's is a polynomial in q, no
+/// w'(r) / r, the radial factor of grad w = (w'/r) r_vec that the rate of the number density (HS, ECS) uses. A kernel may provide it as a member (Wendland's is a polynomial in q, no
 /// division); otherwise it is k.dw(r) / r. r > 0.
 template <Kernel K>
 typename K::scalar dw_over_r(const K& k, typename K::scalar r) noexcept {
