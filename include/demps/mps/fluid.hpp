@@ -384,7 +384,7 @@ public:
       }
       assemble_ppe(kernel_, laplacian_, v, std::span<const std::uint8_t>(surface), std::span<const T>(source_i_),
                    std::span<const T>(rho), std::span<const T>(p), dt, params_.bulk_modulus > T(0) ? T(1) / params_.bulk_modulus : T(0),
-                   ppe_, ppe_rows);
+                   ppe_, ppe_rows, params_.ppe_density);
     }
     {
       ScopedTimer t(timings_.ppe_solve);

@@ -3,6 +3,7 @@
 #include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
 #include "demps/mps/free_surface.hpp"
+#include "demps/mps/ppe_assembly.hpp"
 #include "demps/mps/ppe_solver_concept.hpp"
 
 #include <cmath>
@@ -26,6 +27,8 @@ struct FluidParams {
   FreeSurfaceParams<T> surface{};
   bool clamp_negative_pressure = true;  ///< p = max(p, 0) after the solve (free-surface flows cannot pull)
   T bulk_modulus = T(0);    ///< weak compressibility in the PPE [Pa]; 0 = incompressible
+  /// eq. (10)'s dt / rho_i per row, or a pair density (ppe_assembly.hpp; for strongly varying densities)
+  PpeDensity ppe_density = PpeDensity::row;
   PpeSolveParams<T> ppe{};
   PpeFailure on_ppe_failure = PpeFailure::warn;
 

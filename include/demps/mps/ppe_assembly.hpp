@@ -6,6 +6,13 @@
 // where c_i = rho_i/(dt^2 K) is the optional weak-compressibility term (K the bulk modulus; 0 = off).
 // The matrix is filled directly in compressed-row form (two passes: count, fill), in parallel.
 //
+// PpeDensity::pair divides each pair's coefficient by a pair density instead of scaling row i by rho_i:
+// row i: sum_j L_ij beta_ij (p_i - p_j) + p_i / (dt^2 K) = -s_i / dt, beta_ij = (1/rho_i + 1/rho_j) / 2,
+// the discrete div(grad p / rho): a pressure difference moves both particles of a pair, each by 1/rho. With
+// one density it is the row form divided by rho (the same solution). Where densities jump (the coupling's
+// PressureShare::pore: rho / (1 - phi) next to pure water) the row form lets a heavy particle's density
+// error drive a pressure that mostly moves its light neighbours.
+//
 // PpeRows::stable keeps a row for every particle that carries pressure, surface ones included: a surface
 // row is the identity with b = 0 and x = 0 (so p = 0 there, the same solution), and its column still drops
 // out of the other rows. The rows are then the particles in storage order whatever the free surface does
@@ -36,12 +43,16 @@ struct PpeSystem {
 /// Which particles get a row of the PPE (file comment).
 enum class PpeRows { unknowns, stable };
 
+/// Where the density enters the PPE (file comment): eq. (10)'s dt / rho_i per row, or a pair density.
+enum class PpeDensity { row, pair };
+
 /// Builds the unknown map, the matrix, the right-hand side and the warm start (from p).
 template <kernel::Kernel K, class Lap, int D = K::dim, Scalar T = typename K::scalar>
   requires LaplacianScheme<Lap, K>
 void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span<const std::uint8_t> surface,
                   std::span<const T> source, std::span<const T> rho, std::span<const T> p, T dt,
-                  T inv_bulk_modulus, PpeSystem<T>& sys, PpeRows layout = PpeRows::unknowns) {
+                  T inv_bulk_modulus, PpeSystem<T>& sys, PpeRows layout = PpeRows::unknowns,
+                  PpeDensity density = PpeDensity::row) {
   const std::size_t N = v.size();
   const bool stable = layout == PpeRows::stable;
   sys.row_of.assign(N, -1);
@@ -92,10 +103,12 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
     // the diagonal is inserted at its place.
     Index k0 = outer[r];
     Index diag_pos = -1;
-    T diag = rho[i] * inv_bulk_modulus / (dt * dt);
+    const bool pair = density == PpeDensity::pair;
+    const T inv_rho_i = T(1) / rho[i];
+    T diag = (pair ? T(1) : rho[i]) * inv_bulk_modulus / (dt * dt);
     v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T rr) {
       if (v.kind_of(j) == ParticleKind::Dummy) return;
-      const T L = lap.coefficient(k, rr);
+      const T L = pair ? lap.coefficient(k, rr) * T(0.5) * (inv_rho_i + T(1) / rho[j]) : lap.coefficient(k, rr);
       diag += L;
       const Index cj = sys.row_of[j];
       if (cj < 0 || surface[j]) return;
@@ -111,7 +124,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       inner[k0++] = static_cast<Index>(r);
     }
     val[diag_pos] = diag;
-    sys.b[r] = -rho[i] / dt * source[i];
+    sys.b[r] = -(pair ? T(1) : rho[i]) / dt * source[i];
     sys.x[r] = p[i];
   }
 }
