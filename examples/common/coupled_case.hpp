@@ -139,6 +139,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))
+      .parameter("ppe_density", std::string(s.fluid().params().ppe_density == mps::PpeDensity::pair ? "pair" : "row"))
       .parameter("courant", double(s.fluid().courant()));
   if (s.grains().size() > 0) r.parameter("dem_dt", double(s.grains().dt())).parameter("dem_tc_over_dt", double(s.grains().dt_ratio()));
   if constexpr (requires { s.scheme().parameters().hindrance; }) {

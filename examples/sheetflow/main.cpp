@@ -24,7 +24,7 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto";
+  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", ppe_density = "row";
   examples::CouplingFlags coupling;
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
@@ -109,6 +109,7 @@ void run(const Options& o) {
   fp.viscosity = 1e-3;
   fp.gravity = gravity;
   fp.dt_max = 0.2 * o.l0 / 0.5;
+  fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
   typename Grains::Parameters gp;
   gp.gravity = gravity;
   gp.dt_ratio = o.dem_dt_ratio;
@@ -317,6 +318,8 @@ int main_impl(int argc, char** argv) {
       .at_least(0.0).at_most(1.0);
   examples::add_coupling_flags(cli, o.coupling);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--ppe-density", o.ppe_density, "density in the PPE: dt/rho per row (eq. 10) or per pair (mps::PpeDensity)")
+      .one_of({"row", "pair"});
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
           "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")
       .one_of({"auto", "cg-jacobi", "amg"});
