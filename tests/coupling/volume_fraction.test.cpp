@@ -102,7 +102,7 @@ TEST_CASE("3D: grains resting on the floor and on each other in still water feel
   // force, averaged over the last two thirds of 1 s, must be Archimedes' buoyancy alone. Measured
   // 2026-12-13: vertical 0.996-1.002 x buoyancy, horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
   // Both pressure shares (coupling::PressureShare): in still water they must agree. Measured 2026-12-13 (session
-  // 8): mixture 0.996-1.003 vertical, 0.006 horizontal; pore 0.988-1.020 and 0.019 (its F_s multiplies the
+  // 8): mixture 0.996-1.003 vertical, 0.006 horizontal; pore 0.988-1.020 and 0.019 (likely because its F_s multiplies the
   // fluid particles' velocity noise by rho / (1 - phi)).
   using Tank = test::CoupledTank<3, coupling::VolumeFraction, dem::LockedRotation, dem::FluidForcing,
                                  mps::EnhancedFluid<3, double>>;
