@@ -87,6 +87,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
   T* val = A.valuePtr();
   sys.b.resize(rows);
   sys.x.resize(rows);
+  const bool pair = density == PpeDensity::pair;
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -103,7 +104,6 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
     // the diagonal is inserted at its place.
     Index k0 = outer[r];
     Index diag_pos = -1;
-    const bool pair = density == PpeDensity::pair;
     const T inv_rho_i = T(1) / rho[i];
     T diag = (pair ? T(1) : rho[i]) * inv_bulk_modulus / (dt * dt);
     v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T rr) {
