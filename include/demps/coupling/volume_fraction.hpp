@@ -180,7 +180,10 @@ struct VolumeFraction {
       stats_ = ProjectionStats<T>{list_.entries(), 0, list_.clipped, T(0)};
       for (std::size_t i = 0; i < nf; ++i) {
         row_id_[i] = id[i];
-        if (!take_[i]) continue;
+        if (!take_[i]) {  // walls and dummies: no mixture, their own density
+          mix_rho_[i] = rho[i];
+          continue;
+        }
         const T phi = list_.fraction[i];
         const auto kb = std::size_t(list_.offsets[i]), ke = std::size_t(list_.offsets[i + 1]);
         if (kb == ke) {  // pure liquid (reset: the fields keep last step's mixture values)
