@@ -74,6 +74,9 @@ void apply_coupling_flags(const CouplingFlags& f, coupling::VolumeFractionParams
   vp.pressure_share = f.pressure_share == "pore" ? coupling::PressureShare::pore : coupling::PressureShare::mixture;
 }
 inline std::string hindrance_flag(coupling::Hindrance h) { return h == coupling::Hindrance::di_felice ? "di-felice" : "none"; }
+inline std::string pressure_share_flag(coupling::PressureShare p) {
+  return p == coupling::PressureShare::pore ? "pore" : "mixture";
+}
 
 /// VTK series of fluid particles and grains (<out>/fluid.pvd, <out>/grains.pvd), written every `every`
 /// simulated seconds when enabled.
@@ -146,9 +149,9 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
     const coupling::Hindrance h = s.scheme().parameters().hindrance;
     r.parameter("hindrance", hindrance_flag(h));
     if (h != coupling::Hindrance::none) r.variant += " + " + hindrance_flag(h);
-    const bool pore = s.scheme().parameters().pressure_share == coupling::PressureShare::pore;
-    r.parameter("pressure_share", std::string(pore ? "pore" : "mixture"));
-    if (pore) r.variant += " + pore-share";
+    const coupling::PressureShare share = s.scheme().parameters().pressure_share;
+    r.parameter("pressure_share", pressure_share_flag(share));
+    if (share != coupling::PressureShare::mixture) r.variant += " + " + pressure_share_flag(share) + "-share";
   }
   return r;
 }
