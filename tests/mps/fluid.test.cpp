@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -122,4 +123,37 @@ TEST_CASE("DS inside the fluid step acts on the end-of-step separation, not on t
   CHECK(run_pair(0.95 * l0, 0.05) == Approx(0.85 * l0).epsilon(1e-12));
   // From 0.85 l0 the same closing would end at 0.75 l0 < d_ij: DS stops the pair exactly at d_ij.
   CHECK(run_pair(0.85 * l0, 0.05) == Approx(d_ij).epsilon(1e-12));
+}
+
+TEST_CASE("the fluid's rebuilt neighbour list leaves dummy rows empty and keeps every pair of the others",
+          "[mps][fluid][neighbor]") {
+  // A 2D tank whose water starts sheared (u = 0.3 m/s z / H): it moves, so the list is rebuilt. No step reads a dummy's row, so the rebuilds leave them empty; a fluid or wall row must still hold every
+  // particle within re at the current positions (the skin's promise), found here by brute force.
+  using F = mps::EnhancedFluid<2, double>;
+  test::Tank<F> tank(0.1, 0.06, 0.005);
+  auto& x = tank.fluid.particles().template get<field::Position>();
+  auto& u = tank.fluid.particles().template get<field::Velocity>();
+  const auto& kind = tank.fluid.particles().template get<mps::field::Kind>();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid)) u[i] = Vec<2, double>(0.3 * x[i][1] / 0.06, 0);
+  for (int k = 0; k < 40; ++k) tank.fluid.step();
+  REQUIRE(tank.fluid.list_builds() > 2);
+  const auto& list = tank.fluid.neighbors();
+  const double re = tank.fluid.kernel().radius();
+  const auto& box = tank.fluid.box();
+  std::size_t dummies = 0, rows_checked = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto row = list.of(Index(i));
+    if (kind[i] == std::uint8_t(mps::ParticleKind::Dummy)) {
+      ++dummies;
+      REQUIRE(row.empty());
+      continue;
+    }
+    ++rows_checked;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (j != i && box.nearest_image(Vec<2, double>(x[j] - x[i])).norm() < re)
+        REQUIRE(std::find(row.begin(), row.end(), Index(j)) != row.end());
+  }
+  CHECK(dummies > 100);
+  CHECK(rows_checked > 100);
 }

@@ -410,3 +410,51 @@ TEMPLATE_TEST_CASE("CellList baseline kernel (AVX2 dispatch off) matches brute f
       require_same_as_brute_force(box, rc, x, false);
     }
 }
+
+TEST_CASE("CellList with skip flags: skipped rows empty, every other row as in the full list",
+          "[neighbor][cell_list][parallel]") {
+  using V = Vec<3, double>;
+  const Box<3, double> box(V(0, 0, 0), V(1, 0.8, 0.6), {true, false, false});
+  CellList<3, double> cells(box, 0.11);
+  const auto x = demps_test::random_points(box, 4000, 17u);
+  const auto perm = cells.sort_order(std::span<const V>(x));
+  std::vector<V> y(x.size());
+  for (std::size_t s = 0; s < x.size(); ++s) y[s] = x[std::size_t(perm[s])];
+  const std::vector<V>& sorted = y;
+  const int max_threads = parallel::max_threads();
+  for (const auto* pts : {&x, &sorted}) {  // unsorted (general path) and sorted (fast path)
+    std::vector<std::uint8_t> skip(pts->size());
+    for (std::size_t i = 0; i < skip.size(); ++i) skip[i] = (*pts)[i][2] < 0.2 || i % 7 == 3 ? 1 : 0;
+    NeighborList full, part;
+    cells.build(std::span<const V>(*pts), FullList{}, full);
+    for (int t : {1, 2, 3}) {
+      parallel::set_threads(t);
+      cells.build(std::span<const V>(*pts), FullList{}, part, std::span<const std::uint8_t>(skip));
+      REQUIRE(part.particles() == full.particles());
+      CHECK(demps_test::rows_well_formed(part));
+      std::size_t skipped = 0, kept_pairs = 0;
+      for (std::size_t i = 0; i < skip.size(); ++i) {
+        const auto a = part.of(Index(i)), b = full.of(Index(i));
+        if (skip[i] != 0) {
+          ++skipped;
+          REQUIRE(a.empty());
+        } else {
+          kept_pairs += b.size();
+          REQUIRE(std::vector<Index>(a.begin(), a.end()) == std::vector<Index>(b.begin(), b.end()));
+        }
+      }
+      CHECK(part.pairs() == kept_pairs);
+      CHECK(skipped > 500);  // the flags did skip rows, and skipped particles still appear in kept rows:
+      CHECK(std::any_of(part.indices.begin(), part.indices.end(), [&](Index j) { return skip[std::size_t(j)] != 0; }));
+    }
+    parallel::set_threads(max_threads);
+    // a later build without flags is the full list again
+    cells.build(std::span<const V>(*pts), FullList{}, part);
+    REQUIRE(part.offsets == full.offsets);
+    REQUIRE(part.indices == full.indices);
+  }
+  std::vector<std::uint8_t> short_flags(x.size() - 1);
+  NeighborList l;
+  CHECK_THROWS_WITH(cells.build(std::span<const V>(x), FullList{}, l, std::span<const std::uint8_t>(short_flags)),
+                    Catch::Contains("skip rows"));
+}

@@ -159,7 +159,7 @@ public:
   /// Checks the scene once (call before the first step; step() calls it when needed).
   void initialize() {
     check_scene(true);
-    sort_and_build();
+    sort_and_build(true);  // every row: the separation check and the initial n include the dummies
     check_separations();
     number_density(kernel_, view(), std::span<T>(particles_.template get<field::NumberDensity>()));
     initialized_ = true;
@@ -234,7 +234,7 @@ public:
     remaining_ = T(0);
     initialized_ = false;
     if (initialized) {
-      cells_.build(std::span<const VecT>(x_built_), neighbor::FullList{}, list_);
+      build_list(std::span<const VecT>(x_built_), false);
       initialized_ = true;
     }
     if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // no setup carried over
@@ -441,6 +441,8 @@ public:
     remaining_ = T(0);
   }
 
+  /// The fluid's neighbour list (cutoff re + skin). After the first step's rebuild a dummy particle's row is
+  /// empty (build_list); the rows of fluid and wall particles are complete.
   const neighbor::NeighborList& neighbors() const noexcept { return list_; }
   PairView<D, T> view() const {
     return PairView<D, T>{box_, std::span<const VecT>(particles_.template get<demps::field::Position>()), list_,
@@ -453,16 +455,30 @@ private:
     return p;
   }
 
-  void sort_and_build() {
+  void sort_and_build(bool all_rows = false) {
     with_step_context([&] { neighbor::sort_by_cell(particles_, cells_); });
     if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // rows are particles: reordered
-    build_only();
+    build_only(all_rows);
   }
-  void build_only() {
+  void build_only(bool all_rows = false) {
     const auto& x = particles_.template get<demps::field::Position>();
-    with_step_context([&] { cells_.build(std::span<const VecT>(x), neighbor::FullList{}, list_); });
+    build_list(std::span<const VecT>(x), all_rows);
     x_built_ = x;
     ++list_builds_;
+  }
+  /// The neighbour list at positions x. A dummy particle's row is left empty unless all_rows: no step reads
+  /// it (dummies carry no pressure and do not move; they only count in the rows of others), and in a tank
+  /// of the kernel's support the dummies are most of the walls (4 of the 5 layers at re = 3.1 l0).
+  void build_list(std::span<const VecT> x, bool all_rows) {
+    if (all_rows) {
+      with_step_context([&] { cells_.build(x, neighbor::FullList{}, list_); });
+      return;
+    }
+    const auto& kind = particles_.template get<field::Kind>();
+    skip_row_.resize(kind.size());
+    for (std::size_t i = 0; i < kind.size(); ++i) skip_row_[i] = kind[i] == std::uint8_t(ParticleKind::Dummy) ? 1 : 0;
+    with_step_context(
+        [&] { cells_.build(x, neighbor::FullList{}, list_, std::span<const std::uint8_t>(skip_row_)); });
   }
   /// The neighbour search reports a bad position without knowing the step; add it.
   template <class F>
@@ -567,6 +583,7 @@ private:
   Solver solver_;
   neighbor::CellList<D, T> cells_;
   neighbor::NeighborList list_;
+  std::vector<std::uint8_t> skip_row_;  // 1 for the rows build_list leaves empty (dummies)
   Storage particles_;
   std::vector<VecT> x_built_, u_star_, grad_, du_, motion_;
   std::vector<T> n_k_, rate_k_, rate_star_, source_i_;

@@ -65,9 +65,27 @@ public:
 
   /// Neighbours with |box.minimum_image(x[j]-x[i])| < cutoff (strict), j != i: see pair_criterion.hpp for
   /// the exact criterion, which this reproduces pair for pair. Rows are sorted ascending.
-  void build(std::span<const Vec<D, T>> x, FullList, NeighborList& out) { run<false>(x, out); }
+  void build(std::span<const Vec<D, T>> x, FullList, NeighborList& out) {
+    skip_ = {};
+    run<false>(x, out);
+  }
+  /// The full list with the rows of particles i with skip[i] != 0 left empty; those particles still appear
+  /// in the other rows, which are the same as build(x, FullList{}, out) gives. For particles whose own
+  /// neighbours nobody reads (MPS dummy particles): their rows cost a scan each and are never used.
+  /// skip.size() must equal x.size() (InvalidParameter "skip rows").
+  void build(std::span<const Vec<D, T>> x, FullList, NeighborList& out, std::span<const std::uint8_t> skip) {
+    if (skip.size() != x.size())
+      throw InvalidParameter("skip rows", fmt::format("{} flags", skip.size()),
+                             fmt::format("one per particle ({})", x.size()));
+    skip_ = skip;
+    run<false>(x, out);
+    skip_ = {};
+  }
   /// Each pair once, under its smaller index.
-  void build(std::span<const Vec<D, T>> x, HalfList, NeighborList& out) { run<true>(x, out); }
+  void build(std::span<const Vec<D, T>> x, HalfList, NeighborList& out) {
+    skip_ = {};
+    run<true>(x, out);
+  }
 
 private:
   using Grid = detail::CellGrid<D, T>;
@@ -380,6 +398,11 @@ private:
       if (c == c_begin || cc[0] == 0) nrows = rows(cc, sc.rows);  // the rows depend on axes 1.. only
       if (s1 > s0) {
         for (Index s = s0; s < s1; ++s) {
+          const Index io = Identity ? s : perm_[std::size_t(s)];
+          if (!skip_.empty() && skip_[std::size_t(io)] != 0) {  // an empty row (build with skip flags)
+            offsets[std::size_t(io) + 1] = 0;
+            continue;
+          }
           const int nr = particle_runs<F>(p[0][s], sc.rows.data(), nrows, sc.runs);
           Index bound = 2 * P::width;  // packed stores run up to one pack past the row
           for (int r = 0; r < nr; ++r) bound += sc.runs[r].e - sc.runs[r].b;
@@ -387,7 +410,6 @@ private:
           Index* out = sc.buf->data() + start;
           Index n = 0;
           // The reference test for pairs in the rounding band, on the caller's own positions.
-          const Index io = Identity ? s : perm_[std::size_t(s)];
           const auto exact = [&](Index j) {
             const Index jo = Identity ? j : perm_[std::size_t(j)];
             return detail::within_cutoff(box_, x[std::size_t(io)], x[std::size_t(jo)], cutoff2_);
@@ -582,6 +604,7 @@ private:
   std::array<std::vector<T>, D> pos_;       // sorted wrapped positions, one array per axis (filter in T)
   std::array<std::vector<float>, D> posf_;  // the same in float (filter in float)
   std::vector<Index> row_begin_;       // general order only: where row s starts in its thread's buffer
+  std::span<const std::uint8_t> skip_;  // during a build with skip flags: rows left empty (caller's order)
   std::vector<Scratch> scratch_;
   std::vector<Index> part_;
   std::vector<std::int64_t> base_;
