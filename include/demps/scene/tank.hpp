@@ -1,8 +1,13 @@
 #pragma once
 // A rectangular tank: an interior [lo, hi] bounded on every non-periodic axis by one layer of wall
-// particles (pressure solved) and enough dummy layers behind it to fill the kernel support, open at the
-// top of the vertical axis (the last one). Periodic axes have no walls. The domain box adds the wall
-// layers and a headroom above the tank for splashes.
+// particles (pressure solved) and the dummy particles that fill their kernel support, open at the top of
+// the vertical axis (the last one). Periodic axes have no walls. The domain box adds the wall layers and a
+// headroom above the tank for splashes.
+//
+// Which dummies: a wall particle reads the particles closer than re. The outermost rows that any step
+// reads are the wall particles' (a fluid particle sits at least l0 further in), so a lattice point behind
+// the walls is needed exactly when it lies within re of a wall particle. Behind a face that is m l0 with
+// m l0 < re; at an edge or corner, the Euclidean distance to the nearest wall particle (tests/scene/tank).
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
 #include "demps/mps/particle_kind.hpp"
@@ -32,8 +37,9 @@ struct TankSpec {
         throw InvalidParameter(fmt::format("tank size along axis {}", a), fmt::format("{}", hi[a] - lo[a]),
                                fmt::format(">= l0 = {}", l0));
   }
-  /// Wall + dummy layers: one wall layer and ceil(re/l0) dummy layers, so a wall particle has a full support.
-  int layers() const { return 1 + static_cast<int>(std::ceil(re / l0 - T(1e-9))); }
+  /// Wall + dummy layers: one wall layer and the dummy layers m = 1, 2, ... with m l0 < re behind it, which
+  /// is ceil(re/l0) - 1 of them (2 at re = 2.1 l0 or 3 l0, 3 at re = 3.1 l0): a wall particle's full support.
+  int layers() const { return static_cast<int>(std::ceil(re / l0 - T(1e-9))); }
   T thickness() const { return T(layers()) * l0; }
 
   Box<D, T> domain() const {
@@ -54,16 +60,25 @@ void build_tank_walls(const TankSpec<D, T>& s, Add&& add) {
   const Box<D, T> box = s.domain();
   Vec<D, T> hi = box.hi();
   hi[D - 1] = s.hi[D - 1];  // walls stop at the top of the tank
+  // A dummy is kept when its squared distance to the nearest wall particle, in l0^2, is below (re/l0)^2: per
+  // axis it lies (k_a - 1) l0 beyond the wall layer, k_a its layer along that axis.
+  const T reach2 = (s.re / s.l0) * (s.re / s.l0) - T(1e-9);
   for_each_lattice_point<D, T>(box.lo(), hi, s.l0, [&](const Vec<D, T>& x) {
     int layer = 0;  // how many cells outside the interior (max over non-periodic axes)
+    T behind2 = 0;  // squared distance to the nearest wall particle, in l0^2
     for (int a = 0; a < D; ++a) {
       if (s.periodic[a]) continue;
-      if (x[a] < s.lo[a]) layer = std::max(layer, 1 + static_cast<int>(std::floor((s.lo[a] - x[a]) / s.l0)));
-      if (a + 1 < D && x[a] > s.hi[a])
-        layer = std::max(layer, 1 + static_cast<int>(std::floor((x[a] - s.hi[a]) / s.l0)));
+      int k = 0;
+      if (x[a] < s.lo[a]) k = 1 + static_cast<int>(std::floor((s.lo[a] - x[a]) / s.l0));
+      if (a + 1 < D && x[a] > s.hi[a]) k = 1 + static_cast<int>(std::floor((x[a] - s.hi[a]) / s.l0));
+      layer = std::max(layer, k);
+      if (k > 1) behind2 += T((k - 1) * (k - 1));
     }
     if (layer == 0) return;
-    add(x, layer == 1 ? mps::ParticleKind::Wall : mps::ParticleKind::Dummy);
+    if (layer == 1)
+      add(x, mps::ParticleKind::Wall);
+    else if (behind2 < reach2)
+      add(x, mps::ParticleKind::Dummy);
   });
 }
 
