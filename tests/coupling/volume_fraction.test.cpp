@@ -196,12 +196,17 @@ double drag_on_first(coupling::Hindrance h, const std::vector<Vec<2, double>>& c
 
 TEST_CASE("Di Felice hindrance: a lone grain keeps its drag, neighbours raise it", "[coupling][volume_fraction]") {
   using H = coupling::Hindrance;
-  const Vec<2, double> x0(0.0305, 0.0195);
+  // The voidage cells (at least 3 l0 = 12 mm) tile the fluid's box from its lower corner: x0 sits 4.5 mm
+  // inside the cell that holds (30, 20) mm, so the grains 4.2 mm beside and above it share its cell.
+  const Box<2, double> box = test::CoupledTank<2>(0.004, 0.06, 0.06, 1e5).solver.fluid().box();
+  Vec<2, double> x0;
+  for (int a = 0; a < 2; ++a) {
+    const double h = box.length(a) / std::floor(box.length(a) / 0.012), at = a == 0 ? 0.030 : 0.020;
+    x0[a] = box.lo()[a] + std::floor((at - box.lo()[a]) / h) * h + 0.0045;
+  }
   const double alone = drag_on_first(H::none, {x0});
   CHECK(alone > 0);
   CHECK(drag_on_first(H::di_felice, {x0}) == Approx(alone).epsilon(1e-12));  // its own volume is left out
-  // the voidage cells (at least 3 l0 = 12 mm) tile the box from its corner at (-20, -20) mm: 12.5 x 12.7 mm,
-  // so [30, 42.5) x [18.2, 30.9) mm holds all three grains
   const std::vector<Vec<2, double>> pair{x0, x0 + Vec<2, double>(0.0042, 0)}, trio{x0, x0 + Vec<2, double>(0.0042, 0),
                                                                                  x0 + Vec<2, double>(0, 0.0042)};
   const double pair_none = drag_on_first(H::none, pair), pair_df = drag_on_first(H::di_felice, pair);
