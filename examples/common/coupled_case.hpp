@@ -144,6 +144,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))
       .parameter("ppe_density", std::string(s.fluid().params().ppe_density == mps::PpeDensity::pair ? "pair" : "row"))
       .parameter("courant", double(s.fluid().courant()));
+  if (s.fluid().params().ppe_density != mps::PpeDensity::pair) r.variant += " + row-density";
   if (s.grains().size() > 0) r.parameter("dem_dt", double(s.grains().dt())).parameter("dem_tc_over_dt", double(s.grains().dt_ratio()));
   if constexpr (requires { s.scheme().parameters().hindrance; }) {
     const coupling::Hindrance h = s.scheme().parameters().hindrance;

@@ -27,8 +27,10 @@ struct FluidParams {
   FreeSurfaceParams<T> surface{};
   bool clamp_negative_pressure = true;  ///< p = max(p, 0) after the solve (free-surface flows cannot pull)
   T bulk_modulus = T(0);    ///< weak compressibility in the PPE [Pa]; 0 = incompressible
-  /// eq. (10)'s dt / rho_i per row, or a pair density (ppe_assembly.hpp; for strongly varying densities)
-  PpeDensity ppe_density = PpeDensity::row;
+  /// A pair density (the default: the discrete div(grad p / rho) that the correction -dt grad p / rho_i
+  /// projects with) or eq. (10)'s literal dt / rho_i per row (ppe_assembly.hpp). The same solution for one
+  /// density; they differ where the coupling's densities vary.
+  PpeDensity ppe_density = PpeDensity::pair;
   PpeSolveParams<T> ppe{};
   PpeFailure on_ppe_failure = PpeFailure::warn;
 

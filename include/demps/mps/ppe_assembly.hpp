@@ -52,7 +52,7 @@ template <kernel::Kernel K, class Lap, int D = K::dim, Scalar T = typename K::sc
 void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span<const std::uint8_t> surface,
                   std::span<const T> source, std::span<const T> rho, std::span<const T> p, T dt,
                   T inv_bulk_modulus, PpeSystem<T>& sys, PpeRows layout = PpeRows::unknowns,
-                  PpeDensity density = PpeDensity::row) {
+                  PpeDensity density = PpeDensity::pair) {
   const std::size_t N = v.size();
   const bool stable = layout == PpeRows::stable;
   sys.row_of.assign(N, -1);
