@@ -468,7 +468,7 @@ private:
   }
   /// The neighbour list at positions x. A dummy particle's row is left empty unless all_rows: no step reads
   /// it (dummies carry no pressure and do not move; they only count in the rows of others), and in a tank
-  /// of the kernel's support the dummies are most of the walls (4 of the 5 layers at re = 3.1 l0).
+  /// of the kernel's support the dummies are most of the walls (3 of the 4 layers at re = 3.1 l0).
   void build_list(std::span<const VecT> x, bool all_rows) {
     if (all_rows) {
       with_step_context([&] { cells_.build(x, neighbor::FullList{}, list_); });
