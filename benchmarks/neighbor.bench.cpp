@@ -1,5 +1,6 @@
-// Neighbour search benchmark: cell-list builds and a number-density loop on 125k particles of a jittered
-// cubic lattice (periodic x, y), at re = 2.1 l0 and 3.1 l0, on 1 and 2 threads, and the same radius queries
+// Neighbour search benchmark: cell-list builds (full, half, and full with the rows of the lowest 20 % of the
+// particles skipped, as the MPS fluid skips its dummies) and a number-density loop on 125k particles of a
+// jittered cubic lattice (periodic x, y), at re = 2.1 l0 and 3.1 l0, on 1 and 2 threads, and the same radius queries
 // through nanoflann's k-d tree when its header is installed. Prints medians of several repetitions.
 //
 //   bench_neighbor [repetitions=7] [lattice side=50] [baseline|ab]
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <ctime>
 #include <string>
@@ -213,6 +215,15 @@ int main(int argc, char** argv) {
       fmt::print("               half build     {}: {:6.1f} M pairs/s\n", ms(t_half),
                  1e-6 * double(half.pairs()) / t_half.median);
       fmt::print("               sort_order     {}\n", ms(t_sort));
+      {  // rows left empty for the lowest 20 % of the lattice, as an MPS fluid skips its dummies
+        std::vector<std::uint8_t> skip(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) skip[i] = x[i][2] < 0.2 * side * l0 ? 1 : 0;
+        NeighborList part;
+        cells.build(xs, FullList{}, part, std::span<const std::uint8_t>(skip));
+        const Timing t_skip = measure(reps, [&] { cells.build(xs, FullList{}, part, std::span<const std::uint8_t>(skip)); });
+        fmt::print("               skip 20 % rows {}: {:.3g} pairs, {:.2f} of the full build's time\n", ms(t_skip),
+                   double(part.pairs()), t_skip.median / t_full.median);
+      }
       if (threads == 1) {  // the general path: the same points in a random order
         std::vector<V> shuffled = x;
         std::shuffle(shuffled.begin(), shuffled.end(), gen);
