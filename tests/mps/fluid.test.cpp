@@ -127,7 +127,8 @@ TEST_CASE("DS inside the fluid step acts on the end-of-step separation, not on t
 
 TEST_CASE("the fluid's rebuilt neighbour list leaves dummy rows empty and keeps every pair of the others",
           "[mps][fluid][neighbor]") {
-  // A 2D tank whose water starts sheared (u = 0.3 m/s z / H): it moves, so the list is rebuilt. No step reads a dummy's row, so the rebuilds leave them empty; a fluid or wall row must still hold every
+  // A 2D tank whose water starts sheared (u = 0.3 m/s z / H): it moves, so the list is rebuilt. No step
+  // reads a dummy's row, so the rebuilds leave them empty; a fluid or wall row must still hold every
   // particle within re at the current positions (the skin's promise), found here by brute force.
   using F = mps::EnhancedFluid<2, double>;
   test::Tank<F> tank(0.1, 0.06, 0.005);

@@ -2,6 +2,8 @@
 // interior's lattice together), and every dummy particle is within re of some wall particle, i.e. the tank
 // holds exactly the dummies its walls read. Brute force over the particles, 2D and 3D, kernel radii on and
 // off the lattice spacing, periodic axes and an interior that is not a multiple of l0.
+#include <demps/kernel/lattice_reference.hpp>
+#include <demps/kernel/wendland.hpp>
 #include <demps/scene/tank.hpp>
 
 #include <catch2/catch.hpp>
@@ -29,27 +31,6 @@ Built<D> build(const scene::TankSpec<D, double>& s) {
   return b;
 }
 
-/// Lattice offsets closer than re: the support of a particle in the full lattice.
-template <int D>
-long full_support(double re_over_l0) {
-  const int m = int(std::ceil(re_over_l0));
-  long count = 0;
-  std::array<int, D> k{};
-  for (auto& v : k) v = -m;
-  for (;;) {
-    double r2 = 0;
-    bool self = true;
-    for (int v : k) {
-      r2 += double(v) * v;
-      self = self && v == 0;
-    }
-    if (!self && r2 < re_over_l0 * re_over_l0 - 1e-9) ++count;
-    int a = 0;
-    while (a < D && ++k[a] > m) k[a++] = -m;
-    if (a == D) return count;
-  }
-}
-
 template <int D>
 void check_tank(double re_over_l0, std::array<bool, D> periodic, double size_cells) {
   scene::TankSpec<D, double> s;
@@ -65,7 +46,8 @@ void check_tank(double re_over_l0, std::array<bool, D> periodic, double size_cel
   REQUIRE(!b.wall.empty());
   for (const auto& x : b.all) REQUIRE(box.contains(x));
   const double re2 = s.re * s.re * (1 - 1e-9);
-  const long want = full_support<D>(re_over_l0);
+  // the full lattice support: the neighbour count of the reference n0 (lattice points closer than re)
+  const long want = kernel::lattice_reference(kernel::Wendland<D, double>(s.re), s.l0).neighbors;
   long checked = 0;
   // full support of every wall particle whose support stays below the open top
   for (const auto& w : b.wall) {
