@@ -151,8 +151,9 @@ void run(const Options& o) {
       bins, rho_l, diagnostics::SpanwiseBand<double>{0.5 * c.width - 1.5 * o.l0, 0.5 * c.width + 1.5 * o.l0});
   diagnostics::FluidProfileAccumulator<3, double> fluid_wall(bins, rho_l,
                                                              diagnostics::SpanwiseBand<double>{0.0, 1.5 * o.l0});
-  diagnostics::SteadyStateDetector<double> steady(diagnostics::SteadyStateParameters<double>{
-      std::size_t(std::max(10L, std::lround(1.0 / o.sample_every))), 0.05, 0.01});
+  // steady: u_grain drifts by at most 10 % over the window the profiles average (90 % interval, 8 batches)
+  diagnostics::SteadyStateTest<double> steady(
+      diagnostics::SteadyStateParameters<double>{.batches = 8, .tolerance = 0.1, .confidence = 0.9, .scale_floor = 0.01});
   double u_grain_now = std::numeric_limits<double>::quiet_NaN();
   // the time series is appended as the run goes (a run stopped by a failure keeps what it had)
   io::CsvAppender series(std::filesystem::path(o.out) / "timeseries.csv",
@@ -201,7 +202,6 @@ void run(const Options& o) {
         uf += fu[i][0];
         ++nf;
       }
-    steady.add(u_grain_now);
     series.row({t, u_grain_now, uf / double(std::max<std::size_t>(nf, 1)), double(sv.grains().kinetic_energy())});
     for (std::size_t i = 0; i < vg.size(); ++i) {  // collisions since the last sample, by id (the DEM re-sorts)
       const auto k = std::size_t(id[i]);
@@ -210,6 +210,7 @@ void run(const Options& o) {
       gravity_force[i] = sv.grains().gravity_force(Index(i));
     }
     if (t >= sample_start && t > last_sample) {
+      steady.add(t, u_grain_now);
       grain_prof.add_sample(gs.template get<dem::field::Position>(), vg, gs.template get<dem::field::Radius>(), fxd,
                             gs.template get<dem::field::ContactForce>(), gs.template get<dem::field::ExternalForce>(),
                             gravity_force, dcoll, t - last_sample);
@@ -266,9 +267,11 @@ void run(const Options& o) {
 
   auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
   sum.metric("bed_concentration", bed_c)
-      .metric("steady", verdict.steady ? 1.0 : 0.0)
-      .metric("steady_relative_change", double(verdict.relative_change))
-      .metric("u_grain_mean_last", double(verdict.mean_last))
+      .metric("steady", verdict.steady() ? 1.0 : 0.0)
+      .metric("steady_drift", double(verdict.drift))
+      .metric("steady_drift_half_width", double(verdict.half_width))
+      .metric("steady_batch_lag1", double(verdict.batch_lag1))
+      .metric("u_grain_mean", double(verdict.mean))
       .metric("bed_top", bed.top)
       .metric("bed_packing_poured", bed.packing)
       .metric("profile_samples", double(grain_prof.samples()))
@@ -281,10 +284,10 @@ void run(const Options& o) {
       .parameter("side_visible_fraction", o.side_fraction)
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
-  std::printf("sheetflow: u_grain %.4f m/s (steady: %s, change %.3g), bed concentration %.3f; projected paper-scale "
-              "30 s run on this machine: %.1f h\n",
-              double(verdict.mean_last), verdict.steady ? "yes" : "no", double(verdict.relative_change), bed_c,
-              projected / 3600);
+  std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f), bed concentration "
+              "%.3f; projected paper-scale 30 s run on this machine: %.1f h\n",
+              double(verdict.mean), diagnostics::to_string(verdict.steadiness), double(verdict.drift),
+              double(verdict.half_width), bed_c, projected / 3600);
   io::finish_run(sum, o.out);
 }
 

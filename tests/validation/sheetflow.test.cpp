@@ -49,7 +49,7 @@ TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[val
   REQUIRE(std::system(cmd.c_str()) == 0);
   const auto summary = out / "summary.json";
   const double steady = json_number(summary, "steady"), bed_c = json_number(summary, "bed_concentration");
-  const double change = json_number(summary, "steady_relative_change");
+  const double drift = json_number(summary, "steady_drift"), half = json_number(summary, "steady_drift_half_width");
   auto p = read_csv(out / "profiles.csv");
   const auto& z = p["z"];
   const auto& u = p["u_mean"];
@@ -65,7 +65,8 @@ TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[val
   for (auto k : b) umax = std::max(umax, u[k]);
   std::size_t peak = b.front();
   for (auto k : b) peak = cr[k] > cr[peak] ? k : peak;
-  INFO("steady " << steady << " (relative change " << change << "), bed concentration " << bed_c << ", u_max "
+  INFO("steady " << steady << " (drift of u_grain over the profiles' window " << drift << " +- " << half
+                 << ", steady within +-0.1), bed concentration " << bed_c << ", u_max "
                  << umax << " m/s, collision peak at z = " << z[peak]);
   CHECK(steady == 1.0);
   CHECK(bed_c >= 0.55);

@@ -1,6 +1,6 @@
 #pragma once
 // The cross-sectional mean streamwise velocity of the grains: the time series of the paper's Fig. 2, by
-// which the approach to the equilibrium sheetflow is judged (with SteadyStateDetector).
+// which the approach to the equilibrium sheetflow is judged (with SteadyStateTest).
 #include "demps/core/types.hpp"
 #include "demps/diagnostics/detail/inputs.hpp"
 

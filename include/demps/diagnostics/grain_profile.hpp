@@ -130,7 +130,7 @@ public:
   const ChannelSection<T>& section() const noexcept { return section_; }
   /// The side-view pixel in use (0 before the first 3D sample when left automatic).
   T side_view_pixel() const noexcept { return pixel_; }
-  /// Forget all samples (e.g. after the spin-up, once SteadyStateDetector says steady).
+  /// Forget all samples (e.g. after the spin-up).
   void reset() {
     std::fill(acc_.begin(), acc_.end(), Bin{});
     samples_ = 0;

@@ -1,18 +1,27 @@
 #pragma once
-// Statistical steadiness of a scalar time series (e.g. the cross-sectional mean grain velocity of the
-// paper's Fig. 2, which "approximately converges to the equilibrium" after 7 s while fluctuating).
+// Statistical steadiness of a scalar time series over a window, e.g. the cross-sectional mean grain velocity
+// of the paper's Fig. 2 over the interval the profiles are averaged over. The question asked is whether the
+// series drifts within the window by more than a tolerance, and the answer states how well the run's own
+// fluctuation lets that be resolved.
 //
-// Criterion, with W = window samples and the series x_1 .. x_n (n >= 2W), sampled at a fixed interval:
-//   m_last = mean of x_{n-W+1} .. x_n,   m_prev = mean of x_{n-2W+1} .. x_{n-W},
-//   scale  = max(|m_last + m_prev| / 2, scale_floor)   (the long-time level of the series),
-//   steady when |m_last - m_prev| <= tolerance * scale.
-// The windows must be long against the fluctuation's correlation time: for white noise of standard
-// deviation sigma the difference of the two means has standard deviation sigma sqrt(2 / W), which must be
-// well below tolerance * scale or the verdict flickers. scale_floor keeps a series that relaxes to 0 from
-// being judged against a vanishing level. docs/theory/diagnostics.md.
+// The samples (t_k, x_k), k = 1..n, are cut into B batches of consecutive samples (sizes differing by at
+// most one). Batch means (tb_j, xb_j) of a batch much longer than the fluctuation's correlation time are
+// nearly independent (the blocking method), so an ordinary least-squares line through them,
+//   xb = a + b (t - tb_mean),   s^2 = sum_j r_j^2 / (B - 2),   se(b) = s / sqrt(sum_j (tb_j - tb_mean)^2),
+// gives the trend b with a standard error that accounts for the correlation. The relative drift over the
+// window and its confidence interval are
+//   drift = b (t_n - t_1) / scale,   h = t_q(B - 2) se(b) (t_n - t_1) / scale,
+//   scale = max(|mean of x|, scale_floor),  t_q = Student's t quantile at (1 + confidence) / 2,
+// and the verdict an equivalence test (two one-sided tests, level (1 - confidence) / 2 each):
+//   steady       when [drift - h, drift + h] lies inside [-tolerance, tolerance],
+//   drifting     when it lies entirely outside (|drift| - h > tolerance),
+//   undetermined otherwise: the fluctuation is too large to tell a drift of `tolerance` from none.
+// The lag-1 correlation of the batch residuals is returned so that a caller can see when the batches are
+// too short (a value well above 0 means se(b) is underestimated). docs/theory/diagnostics.md.
 #include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
 #include "demps/diagnostics/detail/inputs.hpp"
+#include "demps/diagnostics/detail/student_t.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,79 +34,137 @@ namespace demps::diagnostics {
 
 template <Scalar T>
 struct SteadyStateParameters {
-  std::size_t window = 0;  ///< W, samples per window, >= 1
-  T tolerance = T(0.05);   ///< allowed |m_last - m_prev| relative to the level, > 0
-  T scale_floor = T(0);    ///< smallest level the change is measured against, >= 0
+  std::size_t batches = 8;  ///< B, >= 3 (a line through B points has B - 2 degrees of freedom)
+  T tolerance = T(0.1);     ///< largest |relative drift| over the window still called steady, > 0
+  T confidence = T(0.9);    ///< of the drift's interval, in (0, 1): 0.9 = two one-sided 5 % tests
+  T scale_floor = T(0);     ///< smallest level the drift is measured against, >= 0
 
   void validate() const {
-    if (window < 1) throw InvalidParameter("steady.window", fmt::format("{}", window), "an integer >= 1 (samples)");
+    if (batches < 3) throw InvalidParameter("steady.batches", fmt::format("{}", batches), "an integer >= 3");
     check::positive("steady.tolerance", tolerance);
+    if (!(confidence > T(0) && confidence < T(1)))
+      throw InvalidParameter("steady.confidence", fmt::format("{}", confidence), "a value in (0, 1)");
     check::non_negative("steady.scale_floor", scale_floor);
   }
 };
 
-/// What the detector concluded from the last 2W samples.
-template <Scalar T>
-struct SteadyStateVerdict {
-  bool ready = false;   ///< at least 2W samples seen (otherwise steady is false and the means are NaN)
-  bool steady = false;  ///< ready and relative_change <= tolerance
-  T mean_previous = std::numeric_limits<T>::quiet_NaN();  ///< m_prev
-  T mean_last = std::numeric_limits<T>::quiet_NaN();      ///< m_last
-  T scale = std::numeric_limits<T>::quiet_NaN();          ///< max(|m_last + m_prev| / 2, scale_floor)
-  T relative_change = std::numeric_limits<T>::quiet_NaN();  ///< |m_last - m_prev| / scale (0 if both are 0)
-  std::size_t samples = 0;  ///< samples seen in total
+enum class Steadiness {
+  too_few_samples,  ///< fewer samples than batches, or a window of zero length
+  undetermined,     ///< the interval straddles the tolerance
+  steady,           ///< the interval lies within +-tolerance
+  drifting,         ///< the interval lies beyond +-tolerance
 };
 
-/// Keeps the last 2W values (ring buffer, O(W) memory) and judges them on request.
+inline const char* to_string(Steadiness s) {
+  switch (s) {
+    case Steadiness::too_few_samples: return "too few samples";
+    case Steadiness::undetermined: return "undetermined";
+    case Steadiness::steady: return "steady";
+    case Steadiness::drifting: return "drifting";
+  }
+  return "?";
+}
+
+/// What the test concluded from the samples seen so far.
 template <Scalar T>
-class SteadyStateDetector {
+struct SteadyStateVerdict {
+  Steadiness steadiness = Steadiness::too_few_samples;
+  T mean = std::numeric_limits<T>::quiet_NaN();         ///< of all samples in the window
+  T scale = std::numeric_limits<T>::quiet_NaN();        ///< max(|mean|, scale_floor)
+  T drift = std::numeric_limits<T>::quiet_NaN();        ///< b (t_n - t_1) / scale
+  T drift_error = std::numeric_limits<T>::quiet_NaN();  ///< se(b) (t_n - t_1) / scale
+  T half_width = std::numeric_limits<T>::quiet_NaN();   ///< h, of the interval drift +- h
+  T batch_lag1 = std::numeric_limits<T>::quiet_NaN();   ///< lag-1 correlation of the batch residuals
+  T window = T(0);                                      ///< t_n - t_1
+  std::size_t samples = 0;
+  bool steady() const noexcept { return steadiness == Steadiness::steady; }
+};
+
+/// Keeps every sample of the window (a few thousand at most for a run; O(n) memory) and judges on request.
+template <Scalar T>
+class SteadyStateTest {
 public:
-  explicit SteadyStateDetector(SteadyStateParameters<T> p) : p_(p) {
-    p_.validate();
-    ring_.assign(2 * p_.window, T(0));
+  explicit SteadyStateTest(SteadyStateParameters<T> p) : p_(p) { p_.validate(); }
+
+  /// Appends one sample; times must increase. Non-finite values are refused (they would poison the fit).
+  void add(T t, T x) {
+    if (!std::isfinite(static_cast<double>(t)) || !std::isfinite(static_cast<double>(x)))
+      throw InvalidParameter("steady-state sample", fmt::format("({}, {}) (sample {})", t, x, t_.size()),
+                             "finite time and value");
+    if (!t_.empty() && !(t > t_.back()))
+      throw InvalidParameter("steady-state sample time", fmt::format("{} after {}", t, t_.back()),
+                             "a time later than the previous sample's");
+    t_.push_back(t);
+    x_.push_back(x);
   }
 
-  /// Appends one value of the series. A non-finite value is refused (it would poison both means).
-  void add(T value) {
-    if (!std::isfinite(static_cast<double>(value)))
-      throw InvalidParameter("steady-state sample", fmt::format("{} (sample {})", value, seen_), "a finite value");
-    ring_[seen_ % ring_.size()] = value;
-    ++seen_;
-  }
-
-  std::size_t samples() const noexcept { return seen_; }
+  std::size_t samples() const noexcept { return t_.size(); }
   const SteadyStateParameters<T>& parameters() const noexcept { return p_; }
-  bool steady() const { return verdict().steady; }
+  void reset() noexcept {
+    t_.clear();
+    x_.clear();
+  }
 
   SteadyStateVerdict<T> verdict() const {
-    SteadyStateVerdict<T> v;
-    v.samples = seen_;
-    const std::size_t W = p_.window;
-    if (seen_ < 2 * W) return v;
     using Acc = detail::accumulator_t<T>;
-    Acc prev = 0, last = 0;
-    // The oldest of the kept 2W values sits at seen_ % 2W.
-    for (std::size_t j = 0; j < 2 * W; ++j) {
-      const Acc x = ring_[(seen_ + j) % ring_.size()];
-      (j < W ? prev : last) += x;
-    }
-    prev /= Acc(W);
-    last /= Acc(W);
-    const Acc scale = std::max(std::abs(prev + last) / Acc(2), Acc(p_.scale_floor));
-    const Acc change = std::abs(last - prev);
-    v.ready = true;
-    v.mean_previous = T(prev);
-    v.mean_last = T(last);
+    SteadyStateVerdict<T> v;
+    const std::size_t n = t_.size(), B = p_.batches;
+    v.samples = n;
+    if (n == 0) return v;
+    Acc sum = 0;
+    for (auto x : x_) sum += Acc(x);
+    const Acc mean = sum / Acc(n), scale = std::max(std::abs(mean), Acc(p_.scale_floor));
+    v.mean = T(mean);
     v.scale = T(scale);
-    v.relative_change = change == Acc(0) ? T(0) : T(change / scale);  // scale 0 with a change: +inf
-    v.steady = change <= Acc(p_.tolerance) * scale;
+    v.window = t_.back() - t_.front();
+    if (n < B || !(v.window > T(0)) || !(scale > Acc(0))) return v;
+    std::vector<Acc> tb(B, 0), xb(B, 0);
+    for (std::size_t j = 0; j < B; ++j) {  // batch j: samples [j n / B, (j + 1) n / B)
+      const std::size_t lo = j * n / B, hi = (j + 1) * n / B;
+      for (std::size_t k = lo; k < hi; ++k) {
+        tb[j] += Acc(t_[k]);
+        xb[j] += Acc(x_[k]);
+      }
+      tb[j] /= Acc(hi - lo);
+      xb[j] /= Acc(hi - lo);
+    }
+    Acc tm = 0, xm = 0;
+    for (std::size_t j = 0; j < B; ++j) {
+      tm += tb[j];
+      xm += xb[j];
+    }
+    tm /= Acc(B);
+    xm /= Acc(B);
+    Acc stt = 0, stx = 0;
+    for (std::size_t j = 0; j < B; ++j) {
+      stt += (tb[j] - tm) * (tb[j] - tm);
+      stx += (tb[j] - tm) * (xb[j] - xm);
+    }
+    const Acc b = stx / stt;
+    std::vector<Acc> r(B);
+    Acc srr = 0, s01 = 0;
+    for (std::size_t j = 0; j < B; ++j) {
+      r[j] = xb[j] - xm - b * (tb[j] - tm);
+      srr += r[j] * r[j];
+      if (j > 0) s01 += r[j] * r[j - 1];
+    }
+    const Acc se = std::sqrt(srr / Acc(B - 2) / stt), W = Acc(v.window);
+    const Acc tq = Acc(detail::student_t_quantile(0.5 * (1 + double(p_.confidence)), double(B - 2)));
+    const Acc drift = b * W / scale, h = tq * se * W / scale;
+    v.drift = T(drift);
+    v.drift_error = T(se * W / scale);
+    v.half_width = T(h);
+    v.batch_lag1 = srr > Acc(0) ? T(s01 / srr) : T(0);
+    const Acc tol = Acc(p_.tolerance);
+    v.steadiness = std::abs(drift) + h <= tol  ? Steadiness::steady
+                   : std::abs(drift) - h > tol ? Steadiness::drifting
+                                               : Steadiness::undetermined;
     return v;
   }
 
 private:
   SteadyStateParameters<T> p_;
-  std::vector<T> ring_;
-  std::size_t seen_ = 0;
+  std::vector<T> t_, x_;
 };
 
 }  // namespace demps::diagnostics
