@@ -447,6 +447,20 @@ TEST_CASE("CellList with skip flags: skipped rows empty, every other row as in t
       CHECK(skipped > 500);  // the flags did skip rows, and skipped particles still appear in kept rows:
       CHECK(std::any_of(part.indices.begin(), part.indices.end(), [&](Index j) { return skip[std::size_t(j)] != 0; }));
     }
+    // every row skipped, and all but the last one: the threads split the built rows, of which there are
+    // none or one (every thread but one gets an empty block of cells)
+    for (int t : {1, 2, 3}) {
+      parallel::set_threads(t);
+      std::vector<std::uint8_t> all(pts->size(), 1);
+      cells.build(std::span<const V>(*pts), FullList{}, part, std::span<const std::uint8_t>(all));
+      CHECK(part.pairs() == 0);
+      CHECK(demps_test::rows_well_formed(part));
+      all.back() = 0;
+      cells.build(std::span<const V>(*pts), FullList{}, part, std::span<const std::uint8_t>(all));
+      CHECK(part.pairs() == full.of(Index(all.size() - 1)).size());
+      const auto last = part.of(Index(all.size() - 1)), want = full.of(Index(all.size() - 1));
+      CHECK(std::vector<Index>(last.begin(), last.end()) == std::vector<Index>(want.begin(), want.end()));
+    }
     parallel::set_threads(max_threads);
     // a later build without flags is the full list again
     cells.build(std::span<const V>(*pts), FullList{}, part);

@@ -517,7 +517,23 @@ private:
     Index* offsets = out.offsets.data();
     std::int64_t total_pairs = 0;
 
-    // Phase 1: each thread scans a contiguous block of cells holding about N / threads particles.
+    // Phase 1: each thread scans a contiguous block of cells holding about 1 / threads of the rows to be
+    // built. Without skip flags that is N / threads particles; with them only the built rows count, so that
+    // skipped rows bunched in a few cells (a tank's floor dummies sort first) do not leave one thread idle.
+    const std::vector<Index>* split = &cell_start_;
+    Index split_total = N;
+    if (!skip_.empty()) {
+      built_start_.resize(cell_start_.size());
+      built_start_[0] = 0;
+      for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) {
+        Index built = 0;
+        for (Index s = cell_start_[c]; s < cell_start_[c + 1]; ++s)
+          built += skip_[std::size_t(identity_ ? s : perm_[std::size_t(s)])] == 0;
+        built_start_[c + 1] = built_start_[c] + built;
+      }
+      split = &built_start_;
+      split_total = built_start_.back();
+    }
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(threads)
 #endif
@@ -531,9 +547,8 @@ private:
       sc.used = 0;
       sc.buf = t == 0 && identity_ ? &out.indices : &sc.own;
       auto cell_at = [&](int k) {
-        const Index target = static_cast<Index>((std::int64_t(N) * k) / nt);
-        return static_cast<Index>(std::lower_bound(cell_start_.begin(), cell_start_.end() - 1, target) -
-                                  cell_start_.begin());
+        const Index target = static_cast<Index>((std::int64_t(split_total) * k) / nt);
+        return static_cast<Index>(std::lower_bound(split->begin(), split->end() - 1, target) - split->begin());
       };
       const Index c0 = t == 0 ? 0 : cell_at(t);
       const Index c1 = t == nt - 1 ? grid_.cells : cell_at(t + 1);
@@ -596,6 +611,7 @@ private:
   std::vector<Vec<D, T>> wrapped_;  // wrapped positions, original order
   std::vector<Index> cell_of_;      // linear cell of each particle, original order
   std::vector<Index> cell_start_;   // first sorted particle of each cell, size cells + 1
+  std::vector<Index> built_start_;  // builds with skip flags: rows to build in the cells before each, size cells + 1
   std::vector<Index> fill_;
   std::vector<Index> perm_;  // new[s] = old[perm_[s]]
   bool identity_ = true;
