@@ -66,16 +66,23 @@ inline void add_coupling_flags(io::CommandLine& cli, CouplingFlags& f) {
       .one_of({"none", "di-felice"});
   cli.add("--pressure-share", f.pressure_share,
           "the fluid particle's share of pressure, viscous force and liquid weight (coupling::PressureShare)")
-      .one_of({"mixture", "pore"});
+      .one_of({"mixture", "pore", "pore-water"});
 }
 template <class T>
 void apply_coupling_flags(const CouplingFlags& f, coupling::VolumeFractionParams<T>& vp) {
   vp.hindrance = f.hindrance == "di-felice" ? coupling::Hindrance::di_felice : coupling::Hindrance::none;
-  vp.pressure_share = f.pressure_share == "pore" ? coupling::PressureShare::pore : coupling::PressureShare::mixture;
+  vp.pressure_share = f.pressure_share == "pore"         ? coupling::PressureShare::pore
+                      : f.pressure_share == "pore-water" ? coupling::PressureShare::pore_water
+                                                         : coupling::PressureShare::mixture;
 }
 inline std::string hindrance_flag(coupling::Hindrance h) { return h == coupling::Hindrance::di_felice ? "di-felice" : "none"; }
 inline std::string pressure_share_flag(coupling::PressureShare p) {
-  return p == coupling::PressureShare::pore ? "pore" : "mixture";
+  switch (p) {
+    case coupling::PressureShare::pore: return "pore";
+    case coupling::PressureShare::pore_water: return "pore-water";
+    case coupling::PressureShare::mixture: break;
+  }
+  return "mixture";
 }
 
 /// VTK series of fluid particles and grains (<out>/fluid.pvd, <out>/grains.pvd), written every `every`

@@ -1,7 +1,7 @@
 // The downslope momentum budget of the volume-fraction coupling (coupling::PressureShare): in a periodic
 // channel tilted by theta, with water and a packed layer of fixed grains at rest, the first step's x-force on
-// fluid and grains together must be the weight of the water, rho_l g_x V_pore. The pore share gives that;
-// the mixture share (the default) also pushes the liquid weight of the grains' volume downslope, rho_l g_x
+// fluid and grains together must be the weight of the water, rho_l g_x V_pore. The pore and pore_water shares
+// give that; the mixture share (the default) also pushes the liquid weight of the grains' volume downslope, rho_l g_x
 // V_total (docs/theory/coupling.md, "The pressure share and the downslope budget").
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
@@ -20,7 +20,7 @@ using namespace demps;
 
 namespace {
 struct Budget {
-  double total_x = 0;        ///< fluid momentum rate (mixture mass) + fluid force on the grains, x
+  double total_x = 0;        ///< fluid momentum rate (the scheme's mass density) + fluid force on the grains, x
   double pore_weight_x = 0;  ///< rho_l g_x (fluid volume - grain volume)
   double full_weight_x = 0;  ///< rho_l g_x (fluid volume)
   std::size_t grains = 0;
@@ -70,7 +70,7 @@ Budget first_step_budget(coupling::PressureShare share) {
   const auto& kind = fl.get<mps::field::Kind>();
   std::unordered_map<std::int64_t, std::size_t> index;
   for (std::size_t i = 0; i < id.size(); ++i) index[id[i]] = i;
-  const auto rho_mix = solver.scheme().mixture_density();
+  const auto rho_mass = solver.scheme().mass_density();
   const auto ids = solver.scheme().projected_ids();
   const T vol = l0 * l0 * l0, dt = solver.fluid().last_dt();
   Budget b;
@@ -78,7 +78,7 @@ Budget first_step_budget(coupling::PressureShare share) {
   for (std::size_t row = 0; row < ids.size(); ++row) {
     const std::size_t i = index.at(ids[row]);
     if (kind[i] != std::uint8_t(mps::ParticleKind::Fluid)) continue;
-    b.total_x += rho_mix[row] * vol * u[i][0] / dt;  // from rest
+    b.total_x += rho_mass[row] * vol * u[i][0] / dt;  // from rest
     ++fluid;
   }
   const auto& F = solver.grains().storage().get<dem::field::ExternalForce>();
@@ -94,14 +94,17 @@ Budget first_step_budget(coupling::PressureShare share) {
 TEST_CASE("pressure share: downslope, fluid and grains together carry the water's weight (pore) or more (mixture)",
           "[coupling][pressure_share]") {
   const Budget pore = first_step_budget(coupling::PressureShare::pore);
+  const Budget pore_water = first_step_budget(coupling::PressureShare::pore_water);
   const Budget mixture = first_step_budget(coupling::PressureShare::mixture);
   INFO("pore share: x-force / pore-water weight " << pore.total_x / pore.pore_weight_x);
+  INFO("pore-water share: x-force / pore-water weight " << pore_water.total_x / pore_water.pore_weight_x);
   INFO("mixture share: x-force / pore-water weight " << mixture.total_x / mixture.pore_weight_x
                                                       << " (full-volume weight / pore weight "
                                                       << mixture.full_weight_x / mixture.pore_weight_x << ")");
   CHECK(pore.grains == 192);
   // measured 2026-12-13: 1.0000 and 1.24433 against 1.24432 (the x pressure force cancels to ~1e-6)
   CHECK(pore.total_x == Approx(pore.pore_weight_x).epsilon(1e-3));
+  CHECK(pore_water.total_x == Approx(pore_water.pore_weight_x).epsilon(1e-3));
   CHECK(mixture.total_x == Approx(mixture.full_weight_x).epsilon(1e-3));
   CHECK(mixture.full_weight_x > 1.2 * mixture.pore_weight_x);  // the setup tells the two apart
 }
@@ -128,5 +131,7 @@ TEST_CASE("pressure share: bad coupling parameters are refused by name", "[coupl
   p.pressure_share = coupling::PressureShare::pore;
   CHECK(message(p).empty());
   p.exchange = coupling::MomentumExchange::projection;
+  CHECK(message(p).find("coupling.pressure_share") != std::string::npos);
+  p.pressure_share = coupling::PressureShare::pore_water;
   CHECK(message(p).find("coupling.pressure_share") != std::string::npos);
 }

@@ -103,11 +103,12 @@ TEST_CASE("3D: grains resting on the floor and on each other in still water feel
   // 2026-12-13: vertical 0.996-1.002 x buoyancy, horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
   // Both pressure shares (coupling::PressureShare): in still water they must agree. Measured 2026-12-13 (session
   // 8): mixture 0.996-1.003 vertical, 0.006 horizontal; pore 0.988-1.020 and 0.019 (likely because its F_s multiplies the
-  // fluid particles' velocity noise by rho / (1 - phi)).
+  // fluid particles' velocity noise by rho / (1 - phi)). pore_water (session 10): as mixture, its fluid solves with rho_l.
   using Tank = test::CoupledTank<3, coupling::VolumeFraction, dem::LockedRotation, dem::FluidForcing,
                                  mps::EnhancedFluid<3, double>>;
-  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore);
-  INFO("pressure share " << (share == coupling::PressureShare::pore ? "pore" : "mixture"));
+  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore,
+                              coupling::PressureShare::pore_water);
+  INFO("pressure share " << int(share) << " (0 mixture, 1 pore, 2 pore_water)");
   const double l0 = 0.0035, w = 10 * l0, r = l0 / 2, d = 2 * r, s = 1.54;
   Tank c(l0, w, w);
   coupling::VolumeFractionParams<double> vp;
@@ -144,7 +145,15 @@ TEST_CASE("3D: grains resting on the floor and on each other in still water feel
 }
 
 TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocity", "[coupling][volume_fraction]") {
+  // the fluid's momentum counted with the mass the scheme moves (the mixture density, or with pore_water the
+  // pore water's rho_l (1 - phi); the fluid's density field holds rho_l there)
+  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore,
+                              coupling::PressureShare::pore_water);
+  INFO("pressure share " << int(share) << " (0 mixture, 1 pore, 2 pore_water)");
   test::CoupledTank<2> c(0.004, 0.06, 0.06, 1e5);
+  coupling::VolumeFractionParams<double> vp;
+  vp.pressure_share = share;
+  c.solver.scheme() = decltype(c)::Solver::scheme_type(vp);
   auto& fl = c.solver.fluid();
   auto& gr = c.solver.grains();
   gr.add(Vec<2, double>(0.03, 0.03), 0.002, 1540.0, Vec<2, double>(0.0, -0.1));
@@ -152,9 +161,15 @@ TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocit
   gr.setup();
   auto momentum = [&] {
     const auto& u = fl.particles().get<field::Velocity>();
-    const auto& rho = fl.particles().get<mps::field::Density>();
+    const auto& id = fl.particles().get<field::Id>();
+    const auto mass = c.solver.scheme().mass_density();
+    const auto ids = c.solver.scheme().projected_ids();
+    REQUIRE(ids.size() == u.size());
     Vec<2, double> m = Vec<2, double>::Zero();
-    for (std::size_t i = 0; i < u.size(); ++i) m += rho[i] * 0.004 * 0.004 * u[i];
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      REQUIRE(ids[i] == id[i]);  // no fluid step in between: the rows are the particles
+      m += mass[i] * 0.004 * 0.004 * u[i];
+    }
     return m;
   };
   c.solver.scheme().before_fluid(fl, gr);  // sets the mixture density first

@@ -12,6 +12,8 @@
 //  PressureShare::pore solves the fluid with rho_i / (1 - phi_i) instead, so that the fluid particle keeps
 //  the pore share of -grad p + mu lap u + rho_l g and the grains' share is the reaction of their F_s: the
 //  downslope budget of an inclined channel closes (docs/theory/coupling.md, "The pressure share").
+//  PressureShare::pore_water keeps that share of the forces on the pore water's own mass rho_l (1 - phi_i) V_i:
+//  the fluid solves with rho_l, and the drag exchange moves that mass.
 //
 //  Momentum exchange (MomentumExchange): `drag` (default) relaxes the relative velocity of each grain and
 //  the mixture around it with the grain's drag response time and gives the mixture the reaction; the grain
@@ -78,6 +80,11 @@ enum class PressureShare {
   /// the rest (the reaction of what they feel): the fluid solves with rho_i / (1 - phi_i) (floor
   /// min_pore_fraction on 1 - phi_i); the drag exchange still moves the mixture mass rho_i V_i.
   pore,
+  /// The pore share of the forces, as `pore`, on the pore water's own mass rho_l (1 - phi_i) V_i (floor
+  /// min_pore_fraction): the fluid solves with rho_l, the mixture density of eq. (3) enters no equation, and
+  /// the drag exchange moves the pore water's mass. The grain's mass is in the DEM only (with `pore` it is
+  /// also in the fluid particle's inertia). The forces of unresolved CFD-DEM's "model A" (docs/theory/coupling.md).
+  pore_water,
 };
 
 /// Runtime parameters of the volume-fraction coupling.
@@ -128,8 +135,8 @@ struct VolumeFraction {
       if (!(p.solid_viscosity < T(0))) check::non_negative("coupling.solid_viscosity", p.solid_viscosity);
       check::finite("coupling.voidage_cell", p.voidage_cell);
       check::in_left_open("coupling.min_pore_fraction", p.min_pore_fraction, T(0), T(1));
-      if (p.pressure_share == PressureShare::pore && p.exchange == MomentumExchange::projection)
-        throw InvalidParameter("coupling.pressure_share", "pore with exchange = projection",
+      if (p.pressure_share != PressureShare::mixture && p.exchange == MomentumExchange::projection)
+        throw InvalidParameter("coupling.pressure_share", "pore or pore_water with exchange = projection",
                                "mixture (the projection exchange moves the fluid's own density as the mixture mass)");
     }
 
@@ -138,8 +145,11 @@ struct VolumeFraction {
     const ProjectionStats<T>& last_projection() const noexcept { return stats_; }
     /// The last projection's mixture density (eq. 3) per fluid row, and the particle id of each row (the
     /// fluid step may re-sort its particles afterwards). With PressureShare::pore the fluid's own density
-    /// field holds rho_i / (1 - phi_i) instead; this is the mass per volume.
+    /// field holds rho_i / (1 - phi_i) instead, with pore_water rho_l.
     std::span<const T> mixture_density() const noexcept { return mix_rho_; }
+    /// The fluid particle's mass over its volume per row, which the drag exchange moves and its momentum is
+    /// counted with: the mixture density for mixture and pore, rho_l (1 - phi_i) (floored) for pore_water.
+    std::span<const T> mass_density() const noexcept { return mass_rho_; }
     std::span<const std::int64_t> projected_ids() const noexcept { return row_id_; }
     double seconds() const noexcept { return seconds_; }
 
@@ -176,6 +186,7 @@ struct VolumeFraction {
       row_id_.resize(nf);
       row_rho_.resize(nf);
       mix_rho_.resize(nf);
+      mass_rho_.resize(nf);
       row_u_.resize(nf);
       row_x_.resize(nf);
       entry_u_.resize(list_.entries());
@@ -183,13 +194,13 @@ struct VolumeFraction {
       for (std::size_t i = 0; i < nf; ++i) {
         row_id_[i] = id[i];
         if (!take_[i]) {  // walls and dummies: no mixture, their own density
-          mix_rho_[i] = rho[i];
+          mix_rho_[i] = mass_rho_[i] = rho[i];
           continue;
         }
         const T phi = list_.fraction[i];
         const auto kb = std::size_t(list_.offsets[i]), ke = std::size_t(list_.offsets[i + 1]);
         if (kb == ke) {  // pure liquid (reset: the fields keep last step's mixture values)
-          rho[i] = mix_rho_[i] = rho_l;
+          rho[i] = mix_rho_[i] = mass_rho_[i] = rho_l;
           mu[i] = mu_l;
           continue;
         }
@@ -208,8 +219,18 @@ struct VolumeFraction {
           solid_velocity += frac * us;
         }
         mix_rho_[i] = rho_l * (T(1) - phi) + solid_mass;  // eq. (3)
-        rho[i] = p_.pressure_share == PressureShare::pore ? mix_rho_[i] / std::max(T(1) - phi, p_.min_pore_fraction)
-                                                          : mix_rho_[i];
+        const T pore = std::max(T(1) - phi, p_.min_pore_fraction);
+        switch (p_.pressure_share) {
+          case PressureShare::mixture: rho[i] = mass_rho_[i] = mix_rho_[i]; break;
+          case PressureShare::pore:
+            rho[i] = mix_rho_[i] / pore;
+            mass_rho_[i] = mix_rho_[i];
+            break;
+          case PressureShare::pore_water:
+            rho[i] = rho_l;
+            mass_rho_[i] = rho_l * pore;
+            break;
+        }
         mu[i] = mu_l * (T(1) - phi) + mu_s * phi;          // eq. (4)
         if (p_.exchange == MomentumExchange::projection)
           uf[i] = (T(1) - phi) * uf[i] + solid_velocity;   // eq. (5)
@@ -323,7 +344,7 @@ struct VolumeFraction {
       for (std::size_t i = 0; i < nf; ++i)
         for (auto k = std::size_t(list_.offsets[i]); k < std::size_t(list_.offsets[i + 1]); ++k) {
           const auto s = std::size_t(list_.grain[k]);
-          uf[i] -= (list_.volume[k] / sum_v_[s]) / (vf * mix_rho_[i]) * drag_impulse_[s];
+          uf[i] -= (list_.volume[k] / sum_v_[s]) / (vf * mass_rho_[i]) * drag_impulse_[s];
         }
     }
 
@@ -335,7 +356,7 @@ struct VolumeFraction {
     std::vector<VecT> accel_, row_u_, row_x_, entry_u_, sum_u_, drag_impulse_;
     std::vector<T> sum_v_, grain_volume_;
     CellConcentration<D, T> cells_;
-    std::vector<T> row_rho_, mix_rho_;  // the density the fluid solves with; the mixture's (eq. 3)
+    std::vector<T> row_rho_, mix_rho_, mass_rho_;  // the density the fluid solves with; the mixture's (eq. 3); mass / volume
     std::vector<std::int64_t> row_id_, index_of_id_;
     double seconds_ = 0;
   };
