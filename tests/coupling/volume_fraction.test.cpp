@@ -38,7 +38,14 @@ TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (
 }
 
 TEST_CASE("a neutrally buoyant grain stays at rest", "[coupling][volume_fraction]") {
+  // Under the mixture share and under pore_water. Not under PressureShare::pore, whose fluid particles carry
+  // the disc's mass as well: there it rises (docs/theory/coupling.md, "The pressure share").
+  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore_water);
+  INFO("pressure share " << int(share) << " (0 mixture, 2 pore_water)");
   test::CoupledTank<2> c(0.004, 0.08, 0.08);
+  coupling::VolumeFractionParams<double> vp;
+  vp.pressure_share = share;
+  c.solver.scheme() = decltype(c)::Solver::scheme_type(vp);
   const Vec<2, double> x0(0.04, 0.04);
   c.solver.grains().add(x0, 0.002, 1000.0);
   double drift = 0, wmax = 0, umax = 0;
