@@ -45,14 +45,14 @@ TEST_CASE("hindered_settling: a small suspension settles and the outputs are wri
     CHECK(metric(s, "ppe_failures") == 0);
     CHECK(fs::file_size(out / "series.csv") > 100);
   }
-  {  // the pore pressure share runs and is named in the summary's parameters and variant
-    const fs::path out = d / "pore";
-    REQUIRE(run("--out " + out.string() + small + " --pressure-share pore", d / "pore.log") == 0);
+  for (const std::string share : {"pore", "pore-water"}) {  // the other pressure shares run and are named in the
+    const fs::path out = d / share;                           // summary's parameters and variant
+    REQUIRE(run("--out " + out.string() + small + " --pressure-share " + share, d / (share + ".log")) == 0);
     const std::string s = text_of(out / "summary.json");
     INFO(s);
     CHECK(metric(s, "settling_velocity") > 0.01);
-    CHECK(s.find("\"pressure_share\": \"pore\"") != std::string::npos);
-    CHECK(s.find("pore-share") != std::string::npos);
+    CHECK(s.find("\"pressure_share\": \"" + share + "\"") != std::string::npos);
+    CHECK(s.find(" + " + share + "-share") != std::string::npos);
   }
   CHECK(run("--out " + (d / "bad").string() + " --pressure-share liquid", d / "bad_share.log") != 0);
   CHECK(text_of(d / "bad_share.log").find("--pressure-share") != std::string::npos);
