@@ -59,7 +59,7 @@ typename Grains::LawParameters settling_contact(double stiffness) {
 /// The coupling's model flags of the coupled examples: --hindrance (coupling::Hindrance) and
 /// --pressure-share (coupling::PressureShare), their settings, and back to the flag values for the summary.
 struct CouplingFlags {
-  std::string hindrance = "none", pressure_share = "mixture";
+  std::string hindrance = "none", pressure_share = "pore-water";
 };
 inline void add_coupling_flags(io::CommandLine& cli, CouplingFlags& f) {
   cli.add("--hindrance", f.hindrance, "drag among other grains (coupling::Hindrance; docs/theory/coupling.md)")
@@ -159,7 +159,8 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
     if (h != coupling::Hindrance::none) r.variant += " + " + hindrance_flag(h);
     const coupling::PressureShare share = s.scheme().parameters().pressure_share;
     r.parameter("pressure_share", pressure_share_flag(share));
-    if (share != coupling::PressureShare::mixture) r.variant += " + " + pressure_share_flag(share) + "-share";
+    if (share != coupling::VolumeFractionParams<double>{}.pressure_share)
+      r.variant += " + " + pressure_share_flag(share) + "-share";
   }
   return r;
 }

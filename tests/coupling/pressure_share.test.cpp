@@ -1,8 +1,9 @@
 // The downslope momentum budget of the volume-fraction coupling (coupling::PressureShare): in a periodic
 // channel tilted by theta, with water and a packed layer of fixed grains at rest, the first step's x-force on
-// fluid and grains together must be the weight of the water, rho_l g_x V_pore. The pore and pore_water shares
-// give that; the mixture share (the default) also pushes the liquid weight of the grains' volume downslope, rho_l g_x
-// V_total (docs/theory/coupling.md, "The pressure share and the downslope budget").
+// fluid and grains together must be the weight of the water, rho_l g_x V_pore. The pore and pore_water (default)
+// shares give that; the mixture share (the default before session 10) also pushes the liquid weight of the
+// grains' volume downslope, rho_l g_x V_total (docs/theory/coupling.md, "The pressure share and the downslope
+// budget").
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
 #include <demps/mps/variants.hpp>
@@ -134,4 +135,6 @@ TEST_CASE("pressure share: bad coupling parameters are refused by name", "[coupl
   CHECK(message(p).find("coupling.pressure_share") != std::string::npos);
   p.pressure_share = coupling::PressureShare::pore_water;
   CHECK(message(p).find("coupling.pressure_share") != std::string::npos);
+  p.pressure_share = coupling::PressureShare::mixture;  // the projection exchange with the mixture share
+  CHECK(message(p).empty());
 }

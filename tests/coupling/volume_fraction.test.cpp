@@ -13,6 +13,7 @@ TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (
   test::CoupledTank<2> c(0.004, 0.06, 0.06);
   coupling::VolumeFractionParams<double> vp;
   vp.exchange = coupling::MomentumExchange::projection;  // the literal eq. (5): the velocity is overwritten
+  vp.pressure_share = coupling::PressureShare::mixture;   // the only share the projection exchange takes
   c.solver.scheme() = decltype(c)::Solver::scheme_type(vp);
   const double s = 2.0, d = 0.004;
   c.solver.grains().add(Vec<2, double>(0.03, 0.03), d / 2, s * 1000, Vec<2, double>(0.1, -0.2));

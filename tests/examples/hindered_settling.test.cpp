@@ -45,8 +45,8 @@ TEST_CASE("hindered_settling: a small suspension settles and the outputs are wri
     CHECK(metric(s, "ppe_failures") == 0);
     CHECK(fs::file_size(out / "series.csv") > 100);
   }
-  for (const std::string share : {"pore", "pore-water"}) {  // the other pressure shares run and are named in the
-    const fs::path out = d / share;                           // summary's parameters and variant
+  for (const std::string share : {"pore", "mixture"}) {  // the shares other than the default (pore-water) run
+    const fs::path out = d / share;                       // and are named in the summary's parameters and variant
     REQUIRE(run("--out " + out.string() + small + " --pressure-share " + share, d / (share + ".log")) == 0);
     const std::string s = text_of(out / "summary.json");
     INFO(s);

@@ -100,10 +100,12 @@ struct VolumeFractionParams {
   T solid_viscosity = T(-1);
   /// Scale each grain's overlaps so that it projects exactly its own volume (projection.hpp).
   bool conserve_volume = true;
-  /// mixture by default; pore closes the downslope budget of a flow without a pressure gradient along g
-  /// (docs/results/sheetflow.md, "The pressure share") but lets a neutral disc rise in 2D (session 9).
-  PressureShare pressure_share = PressureShare::mixture;
-  /// PressureShare::pore: the smallest 1 - phi_i the fluid's density is divided by, in (0, 1].
+  /// pore_water by default (session 10): it closes the downslope budget of a flow without a pressure
+  /// gradient along g, as pore does, and keeps a neutral disc at rest, which pore does not; the mixture share
+  /// pushes the liquid weight of the grains' volume downslope (docs/theory/coupling.md, "The pressure share").
+  PressureShare pressure_share = PressureShare::pore_water;
+  /// PressureShare::pore: the smallest 1 - phi_i the fluid's density is divided by; pore_water: the smallest
+  /// 1 - phi_i of the pore water's mass. In (0, 1].
   T min_pore_fraction = T(0.1);
 };
 
