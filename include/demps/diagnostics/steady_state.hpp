@@ -17,7 +17,8 @@
 //   drifting     when it lies entirely outside (|drift| - h > tolerance),
 //   undetermined otherwise: the fluctuation is too large to tell a drift of `tolerance` from none.
 // The lag-1 correlation of the batch residuals is returned so that a caller can see when the batches are
-// too short (a value well above 0 means se(b) is underestimated). docs/theory/diagnostics.md.
+// too short: independent batch means give about -2/B on average, and values well above that mean se(b) is
+// underestimated. docs/theory/diagnostics.md.
 #include "demps/core/errors.hpp"
 #include "demps/core/types.hpp"
 #include "demps/diagnostics/detail/inputs.hpp"
