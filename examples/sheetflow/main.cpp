@@ -282,6 +282,9 @@ void run(const Options& o) {
       .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("restitution", o.restitution)
       .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("side_window_d", o.side_window_d)
       .parameter("side_visible_fraction", o.side_fraction)
+      .parameter("steady_tolerance", double(steady.parameters().tolerance))
+      .parameter("steady_confidence", double(steady.parameters().confidence))
+      .parameter("steady_scale_floor", double(steady.parameters().scale_floor))
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
   std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f), bed concentration "

@@ -8,6 +8,8 @@ next to the CSV files (or into --out).
 """
 import argparse
 import csv
+import json
+import math
 import os
 import sys
 
@@ -34,6 +36,36 @@ def pick(p, keys, idx):
     return [[p[k][i] for i in idx] for k in keys]
 
 
+def steady_window(ax, run):
+    """Shade the window the profiles average over and draw the steady test's trend line through u_grain
+    (from summary.json, when the run wrote one with the steady test's metrics)."""
+    path = os.path.join(run, "summary.json")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        s = json.load(f)
+    m, par = s.get("metrics", {}), s.get("parameters", {})
+    keys = ("steady_drift", "steady_drift_half_width", "u_grain_mean")
+    if not all(isinstance(m.get(k), (int, float)) and math.isfinite(m[k]) for k in keys):
+        return
+    t0, t1 = par.get("sample_start"), par.get("end_time")
+    tol = par.get("steady_tolerance", 0.1)
+    if t0 is None or t1 is None or not t1 > t0:
+        return
+    drift, half, mean = m["steady_drift"], m["steady_drift_half_width"], m["u_grain_mean"]
+    if m.get("steady") == 1:
+        verdict = "steady"
+    elif abs(drift) - half > tol:
+        verdict = "drifting"
+    else:
+        verdict = "undetermined"
+    ax.axvspan(t0, t1, color="0.9", zorder=0, label="profiles' window")
+    tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
+    line = [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)]
+    ax.plot([t0, t1], line, "k--", lw=1,
+            label=f"trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run", help="output directory of a sheetflow run")
@@ -49,6 +81,7 @@ def main():
     ax.set_xlabel("t [s]")
     ax.set_ylabel("u [m/s]")
     ax.set_title("Time series of the mean streamwise velocity (cf. Fig. 2)")
+    steady_window(ax, a.run)
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out, "timeseries.png"), dpi=120)
