@@ -44,6 +44,8 @@ TEST_CASE("hindered_settling: a small suspension settles and the outputs are wri
     CHECK(metric(s, "band_grains_min") > 0);
     CHECK(metric(s, "ppe_failures") == 0);
     CHECK(fs::file_size(out / "series.csv") > 100);
+    CHECK(s.find("\"pressure_share\": \"pore-water\"") != std::string::npos);  // the default share
+    CHECK(s.find("-share") == std::string::npos);                              // not named in the variant
   }
   for (const std::string share : {"pore", "mixture"}) {  // the shares other than the default (pore-water) run
     const fs::path out = d / share;                       // and are named in the summary's parameters and variant
