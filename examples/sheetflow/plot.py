@@ -36,9 +36,9 @@ def pick(p, keys, idx):
     return [[p[k][i] for i in idx] for k in keys]
 
 
-def steady_window(ax, run):
-    """Shade the window the profiles average over and draw the steady test's trend line through u_grain
-    (from summary.json, when the run wrote one with the steady test's metrics)."""
+def steady_window(ax, trend_ax, run):
+    """Shade the window the profiles average over (on ax) and draw the steady test's trend line through
+    u_grain (on trend_ax), from summary.json, when the run wrote one with the steady test's metrics."""
     path = os.path.join(run, "summary.json")
     if not os.path.exists(path):
         return
@@ -59,10 +59,10 @@ def steady_window(ax, run):
         verdict = "drifting"
     else:
         verdict = "undetermined"
-    ax.axvspan(t0, t1, color="0.9", zorder=0, label="profiles' window")
+    ax.axvspan(t0, t1, color="0.9", zorder=0, label="profiles' window")  # under both curves
     tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
     line = [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)]
-    ax.plot([t0, t1], line, "k--", lw=1,
+    trend_ax.plot([t0, t1], line, "k--", lw=1,
             label=f"trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
 
 
@@ -76,13 +76,16 @@ def main():
 
     ts = read(os.path.join(a.run, "timeseries.csv"))
     fig, ax = plt.subplots(figsize=(7, 3.2))
-    ax.plot(ts["t"], ts["u_grain_mean"], label="grains (free, cross-section mean)")
-    ax.plot(ts["t"], ts["u_fluid_mean"], label="fluid (mean)", alpha=0.7)
+    ax.plot(ts["t"], ts["u_fluid_mean"], color="tab:orange", label="fluid (mean), left axis", alpha=0.7)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("u [m/s]")
+    ax.set_ylabel("fluid u [m/s]")
     ax.set_title("Time series of the mean streamwise velocity (cf. Fig. 2)")
-    steady_window(ax, a.run)
-    ax.legend()
+    grains = ax.twinx()  # the grains move ~10x slower than the water: their own axis
+    grains.plot(ts["t"], ts["u_grain_mean"], color="tab:blue", label="grains (free, cross-section mean), right axis")
+    grains.set_ylabel("grain u [m/s]")
+    steady_window(ax, grains, a.run)
+    handles = ax.get_legend_handles_labels()[0] + grains.get_legend_handles_labels()[0]
+    grains.legend(handles, [h.get_label() for h in handles], fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "timeseries.png"), dpi=120)
 
