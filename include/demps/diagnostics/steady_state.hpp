@@ -141,13 +141,15 @@ public:
       stt += (tb[j] - tm) * (tb[j] - tm);
       stx += (tb[j] - tm) * (xb[j] - xm);
     }
+    // Two passes about the means, not LineFit's running sums: a noiseless line must give se(b) = 0 to
+    // round-off, which a difference of sums (accurate to sqrt(epsilon) of the spread) does not.
     const Acc b = stx / stt;
-    std::vector<Acc> r(B);
-    Acc srr = 0, s01 = 0;
+    Acc srr = 0, s01 = 0, r_prev = 0;
     for (std::size_t j = 0; j < B; ++j) {
-      r[j] = xb[j] - xm - b * (tb[j] - tm);
-      srr += r[j] * r[j];
-      if (j > 0) s01 += r[j] * r[j - 1];
+      const Acc r = xb[j] - xm - b * (tb[j] - tm);
+      srr += r * r;
+      if (j > 0) s01 += r * r_prev;
+      r_prev = r;
     }
     const Acc se = std::sqrt(srr / Acc(B - 2) / stt), W = Acc(v.window);
     const Acc tq = Acc(detail::student_t_quantile(0.5 * (1 + double(p_.confidence)), double(B - 2)));
