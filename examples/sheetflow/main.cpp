@@ -268,6 +268,7 @@ void run(const Options& o) {
   auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
   sum.metric("bed_concentration", bed_c)
       .metric("steady", verdict.steady() ? 1.0 : 0.0)
+      .metric("steady_drifting", verdict.steadiness == diagnostics::Steadiness::drifting ? 1.0 : 0.0)
       .metric("steady_drift", double(verdict.drift))
       .metric("steady_drift_half_width", double(verdict.half_width))
       .metric("steady_batch_lag1", double(verdict.batch_lag1))

@@ -53,12 +53,7 @@ def steady_window(ax, trend_ax, run):
     if t0 is None or t1 is None or not t1 > t0:
         return
     drift, half, mean = m["steady_drift"], m["steady_drift_half_width"], m["u_grain_mean"]
-    if m.get("steady") == 1:
-        verdict = "steady"
-    elif abs(drift) - half > tol:
-        verdict = "drifting"
-    else:
-        verdict = "undetermined"
+    verdict = "steady" if m.get("steady") == 1 else "drifting" if m.get("steady_drifting") == 1 else "undetermined"
     ax.axvspan(t0, t1, color="0.9", zorder=0, label="profiles' window")  # under both curves
     tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
     line = [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)]
