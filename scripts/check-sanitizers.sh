@@ -6,6 +6,8 @@
 #   the program is built with TSan) tells ThreadSanitizer about OpenMP's barriers, reductions and tasks, so
 #   the OpenMP loops themselves are checked. GCC's libgomp is not instrumented (TSan would report its own
 #   synchronisation as races). -O1 keeps assertions on but makes Eigen code run at a usable speed under TSan.
+#   The ASan build stays at -O0: GCC 12 compiles a test 4x slower at -O1 with ASan (coupling/pressure_share:
+#   36 s at -O0, 158 s at -O1), which costs more than the faster run saves.
 #   docs/tooling.md has the details.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +19,8 @@ if [ "$san" = thread ]; then
   extra+=(-DCMAKE_CXX_COMPILER=clang++ "-DCMAKE_CXX_FLAGS_DEBUG=-g -O1")
 fi
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DDEMPS_WERROR=ON -DDEMPS_SANITIZE="$san" \
-  -DDEMPS_BUILD_BENCHMARKS=OFF -DDEMPS_BUILD_EXAMPLES=OFF -DDEMPS_HEADER_CHECK=OFF "${extra[@]}" >/dev/null
+  -DDEMPS_BUILD_BENCHMARKS=OFF -DDEMPS_BUILD_EXAMPLES=OFF -DDEMPS_HEADER_CHECK=OFF \
+  -DDEMPS_BUILD_VALIDATION=OFF "${extra[@]}" >/dev/null
 cmake --build "$build" --parallel "${DEMPS_JOBS:-2}"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 if [ "$san" = thread ]; then
@@ -32,5 +35,6 @@ if [ "$san" = thread ]; then
   grep -q "Archer detected OpenMP application with TSan" "$build/archer-check.log" ||
     { echo "check-sanitizers.sh: Archer (libarcher) did not attach; see $build/archer-check.log" >&2; exit 1; }
 fi
-# coupling/extreme runs whole coupled scenes (35 s in Release, 10-30x that here): covered by the Release suite
-ctest --test-dir "$build" --output-on-failure --parallel "${DEMPS_JOBS:-2}" -LE "validation|slow" -E "^coupling/extreme"
+# Test cases tagged [slow] (whole coupled scenes, label 'slow', tests/CMakeLists.txt) run in the Release suite
+# only: here they would take 20-90x their Release time.
+ctest --test-dir "$build" --output-on-failure --parallel "${DEMPS_JOBS:-2}" -LE "validation|slow"

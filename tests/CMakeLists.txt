@@ -21,19 +21,31 @@ function(demps_add_catch_test source)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${stem}: " PROPERTIES LABELS "${ARG_LABELS}")
+  # Test cases tagged [slow] (whole coupled scenes, > 10 s in Release, 20-90x that under the sanitizers'
+  # Debug builds) carry the ctest label 'slow' instead: the default suite runs them, the sanitizer stages
+  # leave them out (scripts/check-sanitizers.sh).
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${stem}: " PROPERTIES LABELS "${ARG_LABELS}")
+  file(READ "${source}" text)
+  string(FIND "${text}" "[slow]" has_slow)
+  if(ARG_LABELS STREQUAL "unit" AND has_slow GREATER -1)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${stem}: " PROPERTIES LABELS slow)
+  endif()
 endfunction()
 
 # The Debian Python that has vtk and matplotlib (the first python3 on PATH may not).
 set(DEMPS_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with python3-vtk9 and python3-matplotlib")
 
 # Long validation runs live under tests/validation and carry the 'validation' label (not in the default run).
+# The sanitizer builds leave them out (they would not run there).
+option(DEMPS_BUILD_VALIDATION "Build the validation tests (label 'validation')" ON)
 file(GLOB_RECURSE demps_unit_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp")
 foreach(src IN LISTS demps_unit_tests)
   if(src MATCHES "/examples/" AND NOT DEMPS_BUILD_EXAMPLES)
     continue()  # end-to-end tests of the example programs need them built
   elseif(src MATCHES "/validation/")
-    demps_add_catch_test(${src} LABELS validation)
+    if(DEMPS_BUILD_VALIDATION)
+      demps_add_catch_test(${src} LABELS validation)
+    endif()
   elseif(NOT src MATCHES "/package/")
     demps_add_catch_test(${src})
   endif()

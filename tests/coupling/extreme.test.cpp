@@ -20,7 +20,7 @@ double fluid_speed(const S& s) {
 }
 }  // namespace
 
-TEST_CASE("a grain settles without blowing up at density ratios 1 to 7.8", "[coupling][extreme]") {
+TEST_CASE("a grain settles without blowing up at density ratios 1 to 7.8", "[coupling][extreme][slow]") {
   for (double s : {1.0, 1.54, 2.65, 7.8}) {
     // 2D: a disc of unit thickness, so the contact stiffness is per metre of thickness (1e5 N/m keeps a
     // steel disc hitting the floor at ~0.5 m/s within a few per cent of its radius)
@@ -44,7 +44,7 @@ TEST_CASE("a grain settles without blowing up at density ratios 1 to 7.8", "[cou
   }
 }
 
-TEST_CASE("a heavy grain dropped through the free surface lands on a bed and stays", "[coupling][extreme]") {
+TEST_CASE("a heavy grain dropped through the free surface lands on a bed and stays", "[coupling][extreme][slow]") {
   test::CoupledTank<2> c(0.004, 0.08, 0.06, 1e5);
   const double r = 0.002;
   for (int k = 0; k < 20; ++k)  // a fixed rough bed on the floor

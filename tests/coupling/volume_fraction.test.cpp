@@ -38,7 +38,7 @@ TEST_CASE("projection sets the mixture density, viscosity and velocity of eqs. (
   CHECK(solid == Approx(3.14159265358979 * 0.002 * 0.002).epsilon(1e-10));  // the grain's own area
 }
 
-TEST_CASE("a neutrally buoyant grain stays at rest", "[coupling][volume_fraction]") {
+TEST_CASE("a neutrally buoyant grain stays at rest", "[coupling][volume_fraction][slow]") {
   // Under the mixture share and under pore_water. Not under PressureShare::pore, whose fluid particles carry
   // the disc's mass as well: there it rises (docs/theory/coupling.md, "The pressure share").
   const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore_water);
@@ -104,7 +104,7 @@ TEST_CASE("a grain resting on the floor feels only the buoyancy", "[coupling][vo
 }
 
 TEST_CASE("3D: grains resting on the floor and on each other in still water feel only the buoyancy",
-          "[coupling][volume_fraction]") {
+          "[coupling][volume_fraction][slow]") {
   // The paper's sizes (d = l0 = 3.5 mm, s = 1.54) and fluid (enhanced): a 4 x 4 layer on the floor, off the
   // tank's centre lines, and a 3 x 3 layer in its hollows, resting on the grains below. Each grain's fluid
   // force, averaged over the last two thirds of 1 s, must be Archimedes' buoyancy alone. Measured
