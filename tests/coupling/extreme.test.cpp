@@ -44,7 +44,7 @@ TEST_CASE("a grain settles without blowing up at density ratios 1 to 7.8", "[cou
   }
 }
 
-TEST_CASE("a heavy grain dropped through the free surface lands on a bed and stays", "[coupling][extreme][slow]") {
+TEST_CASE("a heavy grain dropped through the free surface lands on a bed and stays", "[coupling][extreme]") {
   test::CoupledTank<2> c(0.004, 0.08, 0.06, 1e5);
   const double r = 0.002;
   for (int k = 0; k < 20; ++k)  // a fixed rough bed on the floor
