@@ -152,8 +152,12 @@ void run(const Options& o) {
   diagnostics::FluidProfileAccumulator<3, double> fluid_wall(bins, rho_l,
                                                              diagnostics::SpanwiseBand<double>{0.0, 1.5 * o.l0});
   // steady: u_grain drifts by at most 10 % over the window the profiles average (90 % interval, 8 batches)
-  diagnostics::SteadyStateTest<double> steady(
-      diagnostics::SteadyStateParameters<double>{.batches = 8, .tolerance = 0.1, .confidence = 0.9, .scale_floor = 0.01});
+  const diagnostics::SteadyStateParameters<double> steady_params{.batches = 8, .tolerance = 0.1, .confidence = 0.9,
+                                                                 .scale_floor = 0.01};
+  diagnostics::SteadyStateTest<double> steady(steady_params);
+  // the same test on the water's mean downstream velocity: the carrier flow, whose mean is much less noisy
+  // than the few moving grains' (docs/results/sheetflow.md, "Session 11"); reported beside, not instead
+  diagnostics::SteadyStateTest<double> steady_water(steady_params);
   double u_grain_now = std::numeric_limits<double>::quiet_NaN();
   // the time series is appended as the run goes (a run stopped by a failure keeps what it had)
   io::CsvAppender series(std::filesystem::path(o.out) / "timeseries.csv",
@@ -202,7 +206,8 @@ void run(const Options& o) {
         uf += fu[i][0];
         ++nf;
       }
-    series.row({t, u_grain_now, uf / double(std::max<std::size_t>(nf, 1)), double(sv.grains().kinetic_energy())});
+    const double u_water_now = uf / double(std::max<std::size_t>(nf, 1));
+    series.row({t, u_grain_now, u_water_now, double(sv.grains().kinetic_energy())});
     for (std::size_t i = 0; i < vg.size(); ++i) {  // collisions since the last sample, by id (the DEM re-sorts)
       const auto k = std::size_t(id[i]);
       dcoll[i] = coll[i] - last_collisions[k];
@@ -211,6 +216,7 @@ void run(const Options& o) {
     }
     if (t >= sample_start && t > last_sample) {
       steady.add(t, u_grain_now);
+      steady_water.add(t, u_water_now);
       grain_prof.add_sample(gs.template get<dem::field::Position>(), vg, gs.template get<dem::field::Radius>(), fxd,
                             gs.template get<dem::field::ContactForce>(), gs.template get<dem::field::ExternalForce>(),
                             gravity_force, dcoll, t - last_sample);
@@ -246,6 +252,7 @@ void run(const Options& o) {
     }
   }
   const auto verdict = steady.verdict();
+  const auto water_verdict = steady_water.verdict();
   double bed_c = std::numeric_limits<double>::quiet_NaN();
   if (grain_prof.samples() > 0) {
     const auto rows = grain_prof.rows();
@@ -273,6 +280,10 @@ void run(const Options& o) {
       .metric("steady_drift_half_width", double(verdict.half_width))
       .metric("steady_batch_lag1", double(verdict.batch_lag1))
       .metric("u_grain_mean", double(verdict.mean))
+      .metric("water_steady", water_verdict.steady() ? 1.0 : 0.0)
+      .metric("water_steady_drift", double(water_verdict.drift))
+      .metric("water_steady_drift_half_width", double(water_verdict.half_width))
+      .metric("u_water_mean", double(water_verdict.mean))
       .metric("bed_top", bed.top)
       .metric("bed_packing_poured", bed.packing)
       .metric("profile_samples", double(grain_prof.samples()))
@@ -288,10 +299,11 @@ void run(const Options& o) {
       .parameter("steady_scale_floor", double(steady.parameters().scale_floor))
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
-  std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f), bed concentration "
-              "%.3f; projected paper-scale 30 s run on this machine: %.1f h\n",
+  std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f); water %.4f m/s, %s "
+              "(%+.3f +- %.3f); bed concentration %.3f; projected paper-scale 30 s run on this machine: %.1f h\n",
               double(verdict.mean), diagnostics::to_string(verdict.steadiness), double(verdict.drift),
-              double(verdict.half_width), bed_c, projected / 3600);
+              double(verdict.half_width), double(water_verdict.mean), diagnostics::to_string(water_verdict.steadiness),
+              double(water_verdict.drift), double(water_verdict.half_width), bed_c, projected / 3600);
   io::finish_run(sum, o.out);
 }
 
