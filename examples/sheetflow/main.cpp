@@ -281,6 +281,7 @@ void run(const Options& o) {
       .metric("steady_batch_lag1", double(verdict.batch_lag1))
       .metric("u_grain_mean", double(verdict.mean))
       .metric("water_steady", water_verdict.steady() ? 1.0 : 0.0)
+      .metric("water_steady_drifting", water_verdict.steadiness == diagnostics::Steadiness::drifting ? 1.0 : 0.0)
       .metric("water_steady_drift", double(water_verdict.drift))
       .metric("water_steady_drift_half_width", double(water_verdict.half_width))
       .metric("u_water_mean", double(water_verdict.mean))

@@ -58,7 +58,16 @@ def steady_window(ax, trend_ax, run):
     tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
     line = [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)]
     trend_ax.plot([t0, t1], line, "k--", lw=1,
-            label=f"trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
+            label=f"grain trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
+    # the same test on the water's mean velocity (summary.json of session 11 on), on the fluid's axis
+    wkeys = ("water_steady_drift", "water_steady_drift_half_width", "u_water_mean")
+    if all(isinstance(m.get(k), (int, float)) and math.isfinite(m[k]) for k in wkeys):
+        wd, wh, wm = (m[k] for k in wkeys)
+        wverdict = ("steady" if m.get("water_steady") == 1 else "drifting" if m.get("water_steady_drifting") == 1
+                    else "undetermined")
+        ws = max(abs(wm), par.get("steady_scale_floor", 0.0))
+        ax.plot([t0, t1], [wm + ws * wd * (t - tc) / (t1 - t0) for t in (t0, t1)], ":", color="tab:red", lw=1.2,
+                label=f"water trend: drift {wd:+.3f} +- {wh:.3f}: {wverdict}")
 
 
 def main():
