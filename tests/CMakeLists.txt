@@ -25,6 +25,9 @@ function(demps_add_catch_test source)
   # Debug builds) carry the ctest label 'slow' instead: the default suite runs them, the sanitizer stages
   # leave them out (scripts/check-sanitizers.sh).
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${stem}: " PROPERTIES LABELS "${ARG_LABELS}")
+  # The second discovery exists only for files with the tag (else Catch2 warns of an empty list), so CMake
+  # re-reads a test file when it changes: a tag added later must not leave its case in neither list.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${source}")
   file(READ "${source}" text)
   string(FIND "${text}" "[slow]" has_slow)
   if(ARG_LABELS STREQUAL "unit" AND has_slow GREATER -1)
