@@ -1,38 +1,22 @@
 // examples/hindered_settling end to end on a tiny column: the suspension falls, the outputs are written, a
 // measuring band above the water is refused by name.
+#include "example_support.hpp"
+
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace fs = std::filesystem;
+using demps::test::text_of;
 
 namespace {
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(DEMPS_EXAMPLES_DIR) + "/hindered_settling --quiet " + args + " > " + log.string() + " 2>&1";
-  return std::system(cmd.c_str());
-}
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-/// The number after "name": in a summary.json.
-double metric(const std::string& json, const std::string& name) {
-  const auto at = json.find("\"" + name + "\":");
-  REQUIRE(at != std::string::npos);
-  return std::stod(json.substr(at + name.size() + 3));
-}
+int run(const std::string& args, const fs::path& log) { return demps::test::run_example("hindered_settling", args, log); }
+double metric(const std::string& json, const std::string& name) { return demps::test::summary_metric(json, name); }
 }  // namespace
 
 TEST_CASE("hindered_settling: a small suspension settles and the outputs are written", "[examples][hindered_settling]") {
-  const fs::path d = fs::temp_directory_path() / "demps-hindered-settling";
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = demps::test::fresh_dir("demps-hindered-settling");
   const std::string small = " --width 7 --depth 24 --band-lo 4 --band-hi 16 --settle-time 0.05 --end-time 0.1"
                             " --window-start 0.05 --concentration 0.1 --threads 2";
   for (const char* h : {"none", "di-felice"}) {

@@ -1,6 +1,8 @@
 // The examples' --checkpoint / --checkpoint-every / --restart: a run restarted from its periodic checkpoint
 // and run to the same end time writes the same final checkpoint, byte for byte, as the run that was never
 // stopped; the restarted run continues the output files instead of starting them again.
+#include "example_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -11,19 +13,15 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using demps::test::text_of;
 
 namespace {
 std::vector<char> slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
-std::string text_of(const fs::path& p) {
-  const auto b = slurp(p);
-  return std::string(b.begin(), b.end());
-}
 int run(const std::string& example, const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(DEMPS_EXAMPLES_DIR) + "/" + example + " --quiet " + args + " > " + log.string() + " 2>&1";
-  return std::system(cmd.c_str());
+  return demps::test::run_example(example, args, log);
 }
 /// The checkpoints c.<step>.ckp in dir, by step.
 std::vector<std::pair<long, fs::path>> checkpoints(const fs::path& dir, const std::string& stem) {
@@ -37,12 +35,7 @@ std::vector<std::pair<long, fs::path>> checkpoints(const fs::path& dir, const st
   std::sort(out.begin(), out.end());
   return out;
 }
-fs::path fresh(const char* name) {
-  const fs::path d = fs::temp_directory_path() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh(const char* name) { return demps::test::fresh_dir(name); }
 }  // namespace
 
 TEST_CASE("hydrostatic: restarted half-way, the final checkpoint is byte-identical", "[examples][checkpoint]") {
