@@ -65,8 +65,12 @@ TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[val
   for (auto k : b) umax = std::max(umax, u[k]);
   std::size_t peak = b.front();
   for (auto k : b) peak = cr[k] > cr[peak] ? k : peak;
+  // the water's verdict is shown, not asserted (docs/results/sheetflow.md, "Session 11")
+  const double water_drift = json_number(summary, "water_steady_drift");
+  const double water_half = json_number(summary, "water_steady_drift_half_width");
   INFO("steady " << steady << " (drift of u_grain over the profiles' window " << drift << " +- " << half
-                 << ", steady within +-0.1), bed concentration " << bed_c << ", u_max "
+                 << ", steady within +-0.1; the water's " << water_drift << " +- " << water_half
+                 << "), bed concentration " << bed_c << ", u_max "
                  << umax << " m/s, collision peak at z = " << z[peak]);
   CHECK(steady == 1.0);
   CHECK(bed_c >= 0.55);
