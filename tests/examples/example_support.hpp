@@ -1,12 +1,16 @@
 #pragma once
-// Helpers of the example programs' end-to-end tests: run one, read its files, start from an empty directory.
+// Helpers of the example programs' end-to-end tests (and of the validation runs of them): run one, read its
+// files, start from an empty directory.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace demps::test {
 
@@ -21,6 +25,23 @@ inline int run_example(const std::string& example, const std::string& args, cons
 inline std::string text_of(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
+}
+
+/// A CSV file with a header line, as columns by name.
+inline std::map<std::string, std::vector<double>> read_csv_columns(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::size_t k = 0;
+    for (std::string c; std::getline(ls, c, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::strtod(c.c_str(), nullptr));
+  }
+  return cols;
 }
 
 /// The number after "name": in a summary.json (the test fails if the key is missing).

@@ -8,11 +8,11 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using demps::test::summary_metric;
 using demps::test::text_of;
 
 namespace {
 int run(const std::string& args, const fs::path& log) { return demps::test::run_example("hindered_settling", args, log); }
-double metric(const std::string& json, const std::string& name) { return demps::test::summary_metric(json, name); }
 }  // namespace
 
 TEST_CASE("hindered_settling: a small suspension settles and the outputs are written", "[examples][hindered_settling]") {
@@ -24,9 +24,9 @@ TEST_CASE("hindered_settling: a small suspension settles and the outputs are wri
     REQUIRE(run("--out " + out.string() + small + " --hindrance " + h, d / (std::string(h) + ".log")) == 0);
     const std::string s = text_of(out / "summary.json");
     INFO(h << ": " << s);
-    CHECK(metric(s, "settling_velocity") > 0.01);  // falling after 0.05-0.1 s (about 0.1 m/s at 0.05 s)
-    CHECK(metric(s, "band_grains_min") > 0);
-    CHECK(metric(s, "ppe_failures") == 0);
+    CHECK(summary_metric(s, "settling_velocity") > 0.01);  // falling after 0.05-0.1 s (about 0.1 m/s at 0.05 s)
+    CHECK(summary_metric(s, "band_grains_min") > 0);
+    CHECK(summary_metric(s, "ppe_failures") == 0);
     CHECK(fs::file_size(out / "series.csv") > 100);
     CHECK(s.find("\"pressure_share\": \"pore-water\"") != std::string::npos);  // the default share
     CHECK(s.find("-share") == std::string::npos);                              // not named in the variant
@@ -36,7 +36,7 @@ TEST_CASE("hindered_settling: a small suspension settles and the outputs are wri
     REQUIRE(run("--out " + out.string() + small + " --pressure-share " + share, d / (share + ".log")) == 0);
     const std::string s = text_of(out / "summary.json");
     INFO(s);
-    CHECK(metric(s, "settling_velocity") > 0.01);
+    CHECK(summary_metric(s, "settling_velocity") > 0.01);
     CHECK(s.find("\"pressure_share\": \"" + share + "\"") != std::string::npos);
     CHECK(s.find(" + " + share + "-share") != std::string::npos);
   }

@@ -5,24 +5,18 @@
 
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
+using demps::test::fresh_dir;
+using demps::test::run_example;
 using demps::test::text_of;
 
 namespace {
-std::vector<char> slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-int run(const std::string& example, const std::string& args, const fs::path& log) {
-  return demps::test::run_example(example, args, log);
-}
 /// The checkpoints c.<step>.ckp in dir, by step.
 std::vector<std::pair<long, fs::path>> checkpoints(const fs::path& dir, const std::string& stem) {
   std::vector<std::pair<long, fs::path>> out;
@@ -35,22 +29,21 @@ std::vector<std::pair<long, fs::path>> checkpoints(const fs::path& dir, const st
   std::sort(out.begin(), out.end());
   return out;
 }
-fs::path fresh(const char* name) { return demps::test::fresh_dir(name); }
 }  // namespace
 
 TEST_CASE("hydrostatic: restarted half-way, the final checkpoint is byte-identical", "[examples][checkpoint]") {
-  const fs::path d = fresh("demps-restart-hydrostatic");
+  const fs::path d = fresh_dir("demps-restart-hydrostatic");
   const std::string common = " --l0 0.02 --end-time 0.2 --threads 2 --vtk --vtk-every 0.02";
-  REQUIRE(run("hydrostatic", "--out " + (d / "a").string() + common + " --checkpoint " + (d / "a" / "c.*.ckp").string() +
+  REQUIRE(run_example("hydrostatic", "--out " + (d / "a").string() + common + " --checkpoint " + (d / "a" / "c.*.ckp").string() +
                                  " --checkpoint-every 0.1", d / "a.log") == 0);
   const auto a = checkpoints(d / "a", "c");
   REQUIRE(a.size() == 2);  // t = 0.1 and the end
-  REQUIRE(run("hydrostatic", "--out " + (d / "a").string() + common + " --restart " + a[0].second.string() +
+  REQUIRE(run_example("hydrostatic", "--out " + (d / "a").string() + common + " --restart " + a[0].second.string() +
                                  " --checkpoint " + (d / "a" / "r.*.ckp").string(), d / "b.log") == 0);
   const auto r = checkpoints(d / "a", "r");
   REQUIRE(r.size() == 1);
   CHECK(r[0].first == a[1].first);
-  CHECK(slurp(r[0].second) == slurp(a[1].second));
+  CHECK(text_of(r[0].second) == text_of(a[1].second));
   // the VTK series goes on after the frames before the restart: 11 frames (t = 0, 0.02, ..., 0.2), no repeats
   const std::string pvd = text_of(d / "a" / "particles.pvd");
   std::ptrdiff_t frames = 0;
@@ -60,32 +53,32 @@ TEST_CASE("hydrostatic: restarted half-way, the final checkpoint is byte-identic
 }
 
 TEST_CASE("examples refuse a bad checkpoint request cleanly", "[examples][checkpoint]") {
-  const fs::path d = fresh("demps-restart-refusals");
-  CHECK(run("hydrostatic", "--out " + d.string() + " --checkpoint-every 0.1", d / "1.log") != 0);
+  const fs::path d = fresh_dir("demps-restart-refusals");
+  CHECK(run_example("hydrostatic", "--out " + d.string() + " --checkpoint-every 0.1", d / "1.log") != 0);
   CHECK(text_of(d / "1.log").find("--checkpoint-every") != std::string::npos);
   { std::ofstream(d / "junk.ckp") << "not a checkpoint at all, just some text to be refused"; }
-  CHECK(run("hydrostatic", "--out " + d.string() + " --end-time 0.01 --restart " + (d / "junk.ckp").string(), d / "2.log") != 0);
+  CHECK(run_example("hydrostatic", "--out " + d.string() + " --end-time 0.01 --restart " + (d / "junk.ckp").string(), d / "2.log") != 0);
   CHECK(text_of(d / "2.log").find("not a demps checkpoint") != std::string::npos);
   // a hydrostatic checkpoint into a run of another variant
-  REQUIRE(run("hydrostatic", "--out " + d.string() + " --l0 0.02 --end-time 0.01 --checkpoint " + (d / "h.ckp").string(),
+  REQUIRE(run_example("hydrostatic", "--out " + d.string() + " --l0 0.02 --end-time 0.01 --checkpoint " + (d / "h.ckp").string(),
               d / "3.log") == 0);
-  CHECK(run("hydrostatic", "--out " + d.string() + " --l0 0.02 --end-time 0.02 --variant hl-hs-ecs-ds --restart " +
+  CHECK(run_example("hydrostatic", "--out " + d.string() + " --l0 0.02 --end-time 0.02 --variant hl-hs-ecs-ds --restart " +
                                (d / "h.ckp").string(), d / "4.log") != 0);
   CHECK(text_of(d / "4.log").find("is not this solver") != std::string::npos);
 }
 
 TEST_CASE("sheetflow: restarted from its periodic checkpoint, the run ends with the same bytes", "[examples][checkpoint]") {
-  const fs::path d = fresh("demps-restart-sheetflow");
+  const fs::path d = fresh_dir("demps-restart-sheetflow");
   const std::string common = " --out " + d.string() +
                              " --length 8 --width 4 --bed 3 --water 2 --end-time 0.02 --settle-time 0.05 --threads 2";
-  REQUIRE(run("sheetflow", common + " --checkpoint " + (d / "c.*.ckp").string() + " --checkpoint-every 0.01", d / "a.log") == 0);
+  REQUIRE(run_example("sheetflow", common + " --checkpoint " + (d / "c.*.ckp").string() + " --checkpoint-every 0.01", d / "a.log") == 0);
   const auto a = checkpoints(d, "c");
   REQUIRE(a.size() == 2);
-  REQUIRE(run("sheetflow", common + " --restart " + a[0].second.string() + " --checkpoint " + (d / "r.*.ckp").string(),
+  REQUIRE(run_example("sheetflow", common + " --restart " + a[0].second.string() + " --checkpoint " + (d / "r.*.ckp").string(),
               d / "b.log") == 0);
   const auto r = checkpoints(d, "r");
   REQUIRE(r.size() == 1);
-  CHECK(slurp(r[0].second) == slurp(a[1].second));
+  CHECK(text_of(r[0].second) == text_of(a[1].second));
   CHECK(text_of(d / "b.log").find("pouring") == std::string::npos);  // the bed came from the checkpoint
   // the time series was continued, not repeated: strictly increasing times
   std::ifstream ts(d / "timeseries.csv");

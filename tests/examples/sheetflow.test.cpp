@@ -5,8 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 using demps::test::summary_metric;
@@ -21,21 +19,15 @@ TEST_CASE("sheetflow: the grains' and the water's steady tests average the profi
   INFO(s);
 
   // the means of timeseries.csv's columns over the window (t >= sample_start), computed here
-  std::ifstream ts(d / "timeseries.csv");
-  std::string line;
-  std::getline(ts, line);
-  REQUIRE(line.rfind("t,u_grain_mean,u_fluid_mean,", 0) == 0);
+  auto ts = demps::test::read_csv_columns(d / "timeseries.csv");
+  REQUIRE(ts.count("u_grain_mean") == 1);
+  REQUIRE(ts.count("u_fluid_mean") == 1);
   double sum_grain = 0, sum_water = 0;
   int n = 0;
-  while (std::getline(ts, line)) {
-    std::stringstream row(line);
-    std::string t, ug, uw;
-    std::getline(row, t, ',');
-    std::getline(row, ug, ',');
-    std::getline(row, uw, ',');
-    if (std::stod(t) < sample_start) continue;
-    sum_grain += std::stod(ug);
-    sum_water += std::stod(uw);
+  for (std::size_t k = 0; k < ts["t"].size(); ++k) {
+    if (ts["t"][k] < sample_start) continue;
+    sum_grain += ts["u_grain_mean"][k];
+    sum_water += ts["u_fluid_mean"][k];
     ++n;
   }
   REQUIRE(n >= 5);

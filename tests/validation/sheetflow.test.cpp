@@ -2,6 +2,8 @@
 // its results: a statistically steady state, an immobile bed with a concentration of 0.55-0.64, a sheet layer
 // above it where the mean velocity rises with an inflection, the collision rate peaks and the contact force
 // declines upwards. Runs the example program (built with the examples) and reads its outputs.
+#include "../examples/example_support.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -14,21 +16,6 @@
 #include <vector>
 
 namespace {
-std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::size_t k = 0;
-    for (std::string c; std::getline(ls, c, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::strtod(c.c_str(), nullptr));
-  }
-  return cols;
-}
 /// The value of "key": number in a flat summary.json.
 double json_number(const std::filesystem::path& p, const std::string& key) {
   std::ifstream in(p);
@@ -50,7 +37,7 @@ TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[val
   const auto summary = out / "summary.json";
   const double steady = json_number(summary, "steady"), bed_c = json_number(summary, "bed_concentration");
   const double drift = json_number(summary, "steady_drift"), half = json_number(summary, "steady_drift_half_width");
-  auto p = read_csv(out / "profiles.csv");
+  auto p = demps::test::read_csv_columns(out / "profiles.csv");
   const auto& z = p["z"];
   const auto& u = p["u_mean"];
   const auto& cr = p["collision_rate"];
