@@ -273,17 +273,18 @@ void run(const Options& o) {
   const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
 
   auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
+  // <prefix>steady, _drifting, _drift, _drift_half_width: one verdict of diagnostics::SteadyStateTest
+  const auto verdict_metrics = [&sum](const std::string& prefix, const auto& v) {
+    sum.metric(prefix + "steady", v.steady() ? 1.0 : 0.0)
+        .metric(prefix + "steady_drifting", v.steadiness == diagnostics::Steadiness::drifting ? 1.0 : 0.0)
+        .metric(prefix + "steady_drift", double(v.drift))
+        .metric(prefix + "steady_drift_half_width", double(v.half_width));
+  };
+  verdict_metrics("", verdict);
+  verdict_metrics("water_", water_verdict);
   sum.metric("bed_concentration", bed_c)
-      .metric("steady", verdict.steady() ? 1.0 : 0.0)
-      .metric("steady_drifting", verdict.steadiness == diagnostics::Steadiness::drifting ? 1.0 : 0.0)
-      .metric("steady_drift", double(verdict.drift))
-      .metric("steady_drift_half_width", double(verdict.half_width))
       .metric("steady_batch_lag1", double(verdict.batch_lag1))
       .metric("u_grain_mean", double(verdict.mean))
-      .metric("water_steady", water_verdict.steady() ? 1.0 : 0.0)
-      .metric("water_steady_drifting", water_verdict.steadiness == diagnostics::Steadiness::drifting ? 1.0 : 0.0)
-      .metric("water_steady_drift", double(water_verdict.drift))
-      .metric("water_steady_drift_half_width", double(water_verdict.half_width))
       .metric("u_water_mean", double(water_verdict.mean))
       .metric("bed_top", bed.top)
       .metric("bed_packing_poured", bed.packing)

@@ -45,29 +45,32 @@ def steady_window(ax, trend_ax, run):
     with open(path) as f:
         s = json.load(f)
     m, par = s.get("metrics", {}), s.get("parameters", {})
-    keys = ("steady_drift", "steady_drift_half_width", "u_grain_mean")
-    if not all(isinstance(m.get(k), (int, float)) and math.isfinite(m[k]) for k in keys):
+
+    def finite(keys):
+        return all(isinstance(m.get(k), (int, float)) and math.isfinite(m[k]) for k in keys)
+
+    if not finite(("steady_drift", "steady_drift_half_width", "u_grain_mean")):
         return
     t0, t1 = par.get("sample_start"), par.get("end_time")
     tol = par.get("steady_tolerance", 0.1)
     if t0 is None or t1 is None or not t1 > t0:
         return
-    drift, half, mean = m["steady_drift"], m["steady_drift_half_width"], m["u_grain_mean"]
-    verdict = "steady" if m.get("steady") == 1 else "drifting" if m.get("steady_drifting") == 1 else "undetermined"
     ax.axvspan(t0, t1, color="0.9", zorder=0, label="profiles' window")  # under both curves
-    tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
-    line = [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)]
-    trend_ax.plot([t0, t1], line, "k--", lw=1,
-            label=f"grain trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
-    # the same test on the water's mean velocity (summary.json of session 11 on), on the fluid's axis
-    wkeys = ("water_steady_drift", "water_steady_drift_half_width", "u_water_mean")
-    if all(isinstance(m.get(k), (int, float)) and math.isfinite(m[k]) for k in wkeys):
-        wd, wh, wm = (m[k] for k in wkeys)
-        wverdict = ("steady" if m.get("water_steady") == 1 else "drifting" if m.get("water_steady_drifting") == 1
-                    else "undetermined")
-        ws = max(abs(wm), par.get("steady_scale_floor", 0.0))
-        ax.plot([t0, t1], [wm + ws * wd * (t - tc) / (t1 - t0) for t in (t0, t1)], ":", color="tab:red", lw=1.2,
-                label=f"water trend: drift {wd:+.3f} +- {wh:.3f}: {wverdict}")
+
+    def trend(on, prefix, mean_key, style, name):
+        """The trend line of one steady test (metrics <prefix>steady*) and its verdict, on axis `on`."""
+        keys = (prefix + "steady_drift", prefix + "steady_drift_half_width", mean_key)
+        if not finite(keys):
+            return  # (the water's test: summary.json of session 11 on)
+        drift, half, mean = (m[k] for k in keys)
+        verdict = ("steady" if m.get(prefix + "steady") == 1 else
+                   "drifting" if m.get(prefix + "steady_drifting") == 1 else "undetermined")
+        tc, scale = 0.5 * (t0 + t1), max(abs(mean), par.get("steady_scale_floor", 0.0))
+        on.plot([t0, t1], [mean + scale * drift * (t - tc) / (t1 - t0) for t in (t0, t1)], **style,
+                label=f"{name} trend: drift {drift:+.3f} +- {half:.3f} (tolerance {tol:g}): {verdict}")
+
+    trend(trend_ax, "", "u_grain_mean", dict(color="k", ls="--", lw=1), "grain")
+    trend(ax, "water_", "u_water_mean", dict(color="tab:red", ls=":", lw=1.2), "water")
 
 
 def main():
