@@ -1,14 +1,18 @@
 // The PPE's row layouts (ppe_assembly.hpp): PpeRows::stable (a row per pressure particle, surface rows the
 // identity) solves to the pressures of PpeRows::unknowns, and is what lets the AMG solver keep its hierarchy
 // in a fluid whose free surface changes. PpeDensity::pair is the row form over rho for one density and
-// symmetric with the pair coefficients across a density jump.
+// symmetric with the pair coefficients across a density jump. The assembly holds every pair's coupling and
+// no stored zero, and gives the same arrays on any thread count.
 #include "lattice_fixture.hpp"
 #include "tank_fixture.hpp"
 
 #include <catch2/catch.hpp>
+#include <demps/core/parallel.hpp>
 #include <demps/mps/ppe_solvers/amg_conjugate_gradient.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace demps;
 
@@ -144,4 +148,98 @@ TEST_CASE("PPE density: the pair form is the row form over rho for one density, 
   // the row form puts the density on the right-hand side only: it is not symmetric in rho_i b_i terms, and its
   // rows of heavy particles ask three times the pressure curvature of the light ones for the same source
   CHECK(row.b.cwiseAbs().maxCoeff() > 2.0 * 1000.0 * pair.b.cwiseAbs().maxCoeff());
+}
+
+namespace {
+/// The PPE row of eq. (10) applied to a vector, straight from the pairs (zero coefficients included):
+/// y_r = (sum_{j not dummy} L_ij + c_i) x_r - sum_{j unknown} L_ij x_{row(j)}, the pair form's L_ij.
+template <int D>
+std::vector<double> ppe_times(const mps::PairView<D, double>& v, const kernel::Wendland<D, double>& k,
+                              const mps::HigherOrderLaplacian<D, double>& lap, const mps::PpeSystem<double>& sys,
+                              const std::vector<std::uint8_t>& surface, const std::vector<double>& rho,
+                              const Eigen::VectorXd& x, double diag_shift) {
+  std::vector<double> y(sys.particle.size());
+  for (std::size_t r = 0; r < y.size(); ++r) {
+    const auto i = std::size_t(sys.particle[r]);
+    double s = diag_shift * x[Eigen::Index(r)];
+    v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, double>&, double rr) {
+      if (v.kind_of(j) == mps::ParticleKind::Dummy) return;
+      const double L = lap.coefficient(k, rr) * 0.5 * (1.0 / rho[i] + 1.0 / rho[j]);
+      s += L * x[Eigen::Index(r)];
+      if (sys.row_of[j] >= 0 && !surface[j]) s -= L * x[sys.row_of[j]];
+    });
+    y[r] = s;
+  }
+  return y;
+}
+
+template <int D>
+void check_assembly_against_pairs(int n) {
+  const double l0 = 0.01, re = 3.1 * l0;
+  auto L = test::make_lattice<D, double>(n, l0, 0.15, re * 1.1);
+  const std::size_t N = L.x.size();
+  std::vector<std::uint8_t> surface(N, 0);
+  std::vector<double> src(N), p(N, 0.0), rho(N);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t i = 0; i < N; ++i) {
+    const double h = L.x[i][D - 1] / l0;
+    surface[i] = h > n - 1.5 ? 1 : 0;
+    if (h < 0.5) L.kind[i] = std::uint8_t(mps::ParticleKind::Dummy);
+    else if (h < 1.5) L.kind[i] = std::uint8_t(mps::ParticleKind::Wall);
+    rho[i] = 1000.0 * (1.0 + u(rng));
+    src[i] = u(rng) - 0.5;
+  }
+  const kernel::Wendland<D, double> k(re);
+  const mps::HigherOrderLaplacian<D, double> lap(kernel::lattice_reference(k, l0));
+  const auto v = L.view();
+  const double dt = 1e-3, inv_k = 1.0 / 2.2e9;
+  const int threads_before = parallel::max_threads();
+  auto assemble = [&](int threads) {
+    parallel::set_threads(threads);
+    mps::PpeSystem<double> sys;
+    mps::assemble_ppe(k, lap, v, std::span<const std::uint8_t>(surface), std::span<const double>(src),
+                      std::span<const double>(rho), std::span<const double>(p), dt, inv_k, sys);
+    return sys;
+  };
+  const auto one = assemble(1);
+  // every coupling of the pairs is in the matrix, and nothing else: A x equals the pair sum
+  Eigen::VectorXd x(one.A.rows());
+  for (Eigen::Index r = 0; r < x.size(); ++r) x[r] = u(rng) - 0.5;
+  const Eigen::VectorXd Ax = one.A * x;
+  const auto ref = ppe_times(v, k, lap, one, surface, rho, x, inv_k / (dt * dt));
+  double worst = 0, scale = 0;
+  for (Eigen::Index r = 0; r < x.size(); ++r) {
+    worst = std::max(worst, std::abs(Ax[r] - ref[std::size_t(r)]));
+    scale = std::max(scale, std::abs(ref[std::size_t(r)]));
+  }
+  CHECK(worst <= 1e-12 * scale);
+  // no stored zeros (HL's clipped lobe, r < re/2 with Wendland in 3D, re * 0.4 in 2D), and they were there
+  long zeros = 0, clipped = 0;
+  for (Eigen::Index e = 0; e < one.A.nonZeros(); ++e) zeros += one.A.valuePtr()[e] == 0.0 ? 1 : 0;
+  for (std::size_t r = 0; r < one.particle.size(); ++r)
+    v.for_each_neighbor(std::size_t(one.particle[r]), re, [&](std::size_t j, const Vec<D, double>&, double rr) {
+      clipped += one.row_of[j] >= 0 && !surface[j] && lap.coefficient(k, rr) == 0.0 ? 1 : 0;
+    });
+  INFO(D << "D: " << one.A.nonZeros() << " entries; " << clipped << " pairs with a zero coefficient left out");
+  CHECK(zeros == 0);
+  CHECK(clipped > one.A.nonZeros() / 20);
+  // each thread stages its own rows: the same arrays on 1, 2 and 3 threads
+  for (int threads : {2, 3}) {
+    const auto many = assemble(threads);
+    REQUIRE(many.A.nonZeros() == one.A.nonZeros());
+    const auto rows = std::size_t(one.A.rows()), nnz = std::size_t(one.A.nonZeros());
+    CHECK(std::equal(one.A.outerIndexPtr(), one.A.outerIndexPtr() + rows + 1, many.A.outerIndexPtr()));
+    CHECK(std::equal(one.A.innerIndexPtr(), one.A.innerIndexPtr() + nnz, many.A.innerIndexPtr()));
+    CHECK(std::equal(one.A.valuePtr(), one.A.valuePtr() + nnz, many.A.valuePtr()));
+    CHECK(many.b == one.b);
+  }
+  parallel::set_threads(threads_before);
+}
+}  // namespace
+
+TEST_CASE("PPE assembly: every pair's coupling, zero coefficients left out, the same on any thread count",
+          "[mps][ppe]") {
+  SECTION("2D") { check_assembly_against_pairs<2>(24); }
+  SECTION("3D") { check_assembly_against_pairs<3>(10); }
 }

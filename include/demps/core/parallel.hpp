@@ -31,6 +31,24 @@ inline int thread_id() noexcept {
 #endif
 }
 
+/// Threads of the current team (1 outside a parallel region).
+inline int team_size() noexcept {
+#if defined(_OPENMP)
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
+/// The contiguous block [begin, end) of n items that thread t of a team of nt takes: the split of a
+/// static schedule without a chunk size, so a thread's rows stay together in order.
+struct Block {
+  long long begin, end;
+};
+inline Block block_of(long long n, int t, int nt) noexcept {
+  return {n * t / nt, n * (t + 1) / nt};
+}
+
 inline constexpr bool openmp_enabled() noexcept {
 #if defined(_OPENMP)
   return true;
