@@ -43,7 +43,7 @@ struct PpeSystem {
   std::vector<Index> particle;  ///< row -> particle
   std::vector<Index> row_nnz;   ///< scratch: nonzeros per row
   std::vector<T> inv_rho;       ///< scratch: 1 / rho per particle (PpeDensity::pair)
-  struct Stage {
+  struct alignas(64) Stage {  // a cache line each: every push_back writes the vector's end pointer
     std::vector<Index> col;
     std::vector<T> val;
   };
