@@ -24,10 +24,12 @@
 #include <demps/io/run_main.hpp>
 #include <demps/mps/face_probe.hpp>
 #include <demps/mps/hydrostatic_line.hpp>
+#include <demps/mps/rest_imbalance.hpp>
 #include <demps/scene/tank.hpp>
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 using namespace demps;
 
@@ -36,6 +38,7 @@ struct Case {
   examples::MpsFlags f;
   double width = 0.48, depth = 0.48, g = 9.81;
   bool periodic_sides = false;
+  double rest_imbalance_at = 0;  ///< 0: off
 };
 
 template <class Fluid>
@@ -75,8 +78,10 @@ void run(const Case& c) {
   auto line = mps::HydrostaticLine<D, T>::tank_interior(tank.lo, tank.hi, l0);  // its last axis is ignored
   std::vector<double> t_series, p_series, u_series, face_series;
   double max_drift = 0, output_seconds = 0;
+  std::optional<mps::RestImbalance<T>> imbalance;
   const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
     if (double(fl.time()) >= c.f.end_time / 2) line.sample(fl);
+    if (c.rest_imbalance_at > 0 && !imbalance && double(fl.time()) >= c.rest_imbalance_at) imbalance = mps::rest_imbalance(fl);
     const auto& id = fl.particles().template get<field::Id>();
     const auto& pr = fl.particles().template get<field::Pressure>();
     const auto& x = fl.particles().template get<field::Position>();
@@ -121,7 +126,22 @@ void run(const Case& c) {
                                u_series, face_series)
         .write(std::filesystem::path(c.f.out) / "probes.csv");
   }
+  if (imbalance) {
+    ScopedTimer t(output_seconds);
+    std::vector<double> height, count, rms, along, fluctuation;
+    for (const auto& layer : imbalance->layers) {
+      height.push_back(double(layer.height));
+      count.push_back(double(layer.count));
+      rms.push_back(double(layer.rms));
+      along.push_back(double(layer.mean_along_g));
+      fluctuation.push_back(double(layer.fluctuation));
+    }
+    io::CsvTable::from_columns({"height_l0", "count", "rms_over_g", "mean_along_g_over_g", "fluctuation_over_g"}, height,
+                               count, rms, along, fluctuation)
+        .write(std::filesystem::path(c.f.out) / "rest_imbalance.csv");
+  }
   auto s = examples::mps_summary("hydrostatic", fluid, c.f, wall, output_seconds);
+  if (imbalance) s.metric("rest_imbalance_rms_over_g", double(imbalance->rms));
   s.metric("bottom_pressure_rel_error", std::abs(mean - 1.0))
       .metric("bottom_pressure_over_rho_g_H", mean)
       .metric("pressure_noise_rel", noise)
@@ -139,6 +159,7 @@ void run(const Case& c) {
       .metric("surface_particle_height_l0", line.surface_particle_height() / double(l0))
       .metric("probe_below_interior_line_l0", (line.pressure_at(-double(l0) / 2) - mean * rho_g_h) / (rho_g * double(l0)));
   s.parameter("width", c.width).parameter("depth", c.depth).parameter("periodic_sides", c.periodic_sides);
+  s.parameter("rest_imbalance_at", c.rest_imbalance_at);
   std::printf("hydrostatic %s %dD: p_bottom/(rho g H) = %.4f, noise %.4f, face %.4f, max drift %.3f l0, u_rms %.2e m/s (%ld steps)\n",
               Fluid::variant().c_str(), D, mean, noise, face_mean, max_drift, u_rms, fluid.steps());
   io::finish_run(s, c.f.out);
@@ -156,6 +177,10 @@ int main(int argc, char** argv) {
     cli.add("--width", c.width, "tank width [m]").greater_than(0.0).at_most(100.0);
     cli.add("--depth", c.depth, "water depth [m]").greater_than(0.0).at_most(100.0);
     cli.add("--periodic-sides", c.periodic_sides, "horizontal axes periodic: no side walls");
+    cli.add("--rest-imbalance-at", c.rest_imbalance_at,
+            "at this time a copy of the fluid takes one step from rest: rest_imbalance.csv, |u|/(g dt) per layer (0: off)")
+        .at_least(0.0)
+        .at_most(10000.0);
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     if (c.width < 4 * c.f.l0 || c.depth < 4 * c.f.l0)
       throw InvalidParameter("--width/--depth", fmt::format("{}/{}", c.width, c.depth), fmt::format(">= 4 l0 = {}", 4 * c.f.l0));
