@@ -291,6 +291,59 @@ TEST_CASE("identical runs give identical results; thread counts agree to round-o
   CHECK(across < 1e-6 * R);
 }
 
+TEST_CASE("contact forces and torques on 2 and 3 threads match one thread's, pairs across thread blocks included",
+          "[dem][determinism]") {
+  // Each thread writes its own block of grains and spills reactions on other blocks' grains (compute_forces):
+  // a dense periodic pile has pairs across every block boundary and across the periodic seam.
+  using Gr = Grains<3, double, LinearSpringDashpot<>, FreeRotation>;
+  auto forces = [](int threads) {
+    parallel::set_threads(threads);
+    GrainsParameters<3, double> p;
+    p.initial_overlap = InitialOverlap::relax;
+    Gr::LawParameters lp;
+    lp.stiffness = 1e3;
+    const double L = 24 * R;
+    Gr g(Box<3, double>(Vec<3, double>(0, 0, 0), Vec<3, double>(L, L, 40 * R), {true, true, false}), p, lp);
+    g.add_plane(Plane<3, double>(Vec<3, double>::Zero(), Vec<3, double>::UnitZ()));
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.08, 0.08);
+    for (int k = 0; k < 8; ++k)
+      for (int j = 0; j < 12; ++j)
+        for (int i = 0; i < 12; ++i)  // spacing 2 R (1 +- 0.08), overlaps relaxed: a touching pile
+          g.add(Vec<3, double>((i + 0.5 + u(rng)) * 2 * R, (j + 0.5 + u(rng)) * 2 * R, (k + 0.6 + u(rng)) * 2 * R), R,
+                RHO, Vec<3, double>(u(rng), u(rng), u(rng)));
+    g.setup();
+    for (int k = 0; k < 200; ++k) g.step();
+    std::vector<Vec<3, double>> f(g.size()), q(g.size());
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      f[std::size_t(g.storage().get<df::Id>()[i])] = g.storage().get<df::ContactForce>()[i];
+      q[std::size_t(g.storage().get<df::Id>()[i])] = g.storage().get<df::Torque>()[i];
+    }
+    return std::pair{f, q};
+  };
+  const int nt = parallel::max_threads();
+  const auto [f1, q1] = forces(1);
+  double fmax = 0, qmax = 0;
+  for (std::size_t i = 0; i < f1.size(); ++i) {
+    fmax = std::max(fmax, f1[i].norm());
+    qmax = std::max(qmax, q1[i].norm());
+  }
+  REQUIRE(fmax > 0);
+  REQUIRE(qmax > 0);
+  for (int threads : {2, 3}) {
+    const auto [f, q] = forces(threads);
+    double df = 0, dq = 0;
+    for (std::size_t i = 0; i < f1.size(); ++i) {
+      df = std::max(df, (f[i] - f1[i]).norm());
+      dq = std::max(dq, (q[i] - q1[i]).norm());
+    }
+    INFO(threads << " threads: largest force difference " << df / fmax << ", torque " << dq / qmax << " of the largest");
+    CHECK(df < 1e-9 * fmax);
+    CHECK(dq < 1e-9 * qmax);
+  }
+  parallel::set_threads(nt);
+}
+
 TEST_CASE("invalid parameters are refused with the parameter named", "[dem][parameters]") {
   LinearSpringDashpotLaw<3, double, ConstantFriction>::Parameters lp;
   lp.restitution = 0;

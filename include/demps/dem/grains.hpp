@@ -456,51 +456,66 @@ private:
   }
 
   // --------------------------------------------------------------- forces
+  /// A pair's reaction on grain j of another thread's block (compute_forces); torque unused without rotation.
+  struct Spill {
+    Index j;
+    VecT force;
+    Ang torque;
+  };
+  struct alignas(64) SpillList {  // a cache line each: every push_back writes the vector's end pointer
+    std::vector<Spill> items;
+  };
+  /// The grains [lo, hi) whose forces a thread writes directly, and where the rest goes.
+  struct Block {
+    std::size_t lo, hi;
+    std::vector<Spill>* spill;
+  };
+
   void compute_forces() {
     ScopedTimer timer(timings_.contact);
     const std::size_t n = s_.size();
     const auto ni = static_cast<std::ptrdiff_t>(n);
     const int nt = ni >= parallel_threshold ? parallel::max_threads() : 1;
     auto& fc = s_.template get<field::ContactForce>();
-    // per-thread accumulation buffers for threads 1..nt-1 (thread 0 writes the fields): allocated once
-    buffers_.resize(std::size_t(std::max(nt - 1, 0)));
-    for (auto& b : buffers_) b.resize(n);
-    if constexpr (rotates) {
-      tbuffers_.resize(std::size_t(std::max(nt - 1, 0)));
-      for (auto& b : tbuffers_) b.resize(n);
-    }
+    Ang* Q = nullptr;
+    if constexpr (rotates) Q = s_.template get<field::Torque>().data();
+    // Each thread owns the contiguous block of grains whose rows it computes and writes their forces
+    // directly; a pair's reaction on a grain of another block goes to the thread's spill list. Grains are
+    // sorted by cell (rebuild), so few pairs cross blocks: no per-thread copy of the force field to clear and
+    // sum.
+    spills_.resize(std::size_t(nt));
     std::int64_t fresh = 0;
     std::size_t touching = 0, wall_touching = 0;
     long bad = -1;
     auto& f = s_.template get<field::Force>();
     const auto& m = s_.template get<field::Mass>();
 #if defined(_OPENMP)
-#pragma omp parallel reduction(+ : fresh, touching, wall_touching) reduction(max : bad) if (nt > 1)
+#pragma omp parallel num_threads(nt) reduction(+ : fresh, touching, wall_touching) reduction(max : bad) if (nt > 1)
 #endif
     {
-      const int t = parallel::thread_id();
-      VecT* F = t == 0 ? fc.data() : buffers_[std::size_t(t - 1)].data();
-      Ang* Q = nullptr;
-      if constexpr (rotates) Q = t == 0 ? s_.template get<field::Torque>().data() : tbuffers_[std::size_t(t - 1)].data();
-      std::fill(F, F + n, VecT::Zero());  // each thread clears its own buffer
-      if constexpr (rotates) std::fill(Q, Q + n, zero_ang());
+      const int t = parallel::thread_id(), team = parallel::team_size();
+      const auto [lo, hi] = parallel::block_of(ni, t, team);
+      auto& spill = spills_[std::size_t(t)].items;
+      spill.clear();
+      const Block own{std::size_t(lo), std::size_t(hi), &spill};
+      std::fill(fc.begin() + lo, fc.begin() + hi, VecT::Zero());
+      if constexpr (rotates) std::fill(Q + lo, Q + hi, zero_ang());
+      for (std::ptrdiff_t i = lo; i < hi; ++i) pair_row(std::size_t(i), fc.data(), Q, own, fresh, touching, wall_touching, bad);
 #if defined(_OPENMP)
 #pragma omp barrier
-#pragma omp for schedule(static)
 #endif
-      for (std::ptrdiff_t i = 0; i < ni; ++i) pair_row(std::size_t(i), F, Q, fresh, touching, wall_touching, bad);
-      // (implicit barrier) sum the buffers in thread order: the same result for a given thread count
-#if defined(_OPENMP)
-#pragma omp for schedule(static)
-#endif
-      for (std::ptrdiff_t ii = 0; ii < ni; ++ii) {
-        const auto i = std::size_t(ii);
-        for (const auto& b : buffers_) fc[i] += b[i];
-        if constexpr (rotates) {
-          auto& tq = s_.template get<field::Torque>();
-          for (const auto& b : tbuffers_) tq[i] += b[i];
+      // the other blocks' reactions on this block's grains, in thread order: the same result for a given
+      // thread count
+      for (int u = 0; u < team; ++u)
+        for (const Spill& e : spills_[std::size_t(u)].items) {
+          const auto j = std::size_t(e.j);
+          if (j < std::size_t(lo) || j >= std::size_t(hi)) continue;
+          fc[j] += e.force;
+          if constexpr (rotates) Q[j] += e.torque;
         }
-        // total force = contact + gravity (+ external), for output and diagnostics
+      // total force = contact + gravity (+ external), for output and diagnostics
+      for (std::ptrdiff_t ii = lo; ii < hi; ++ii) {
+        const auto i = std::size_t(ii);
         f[i] = fc[i] + m[i] * p_.gravity;
         if constexpr (has_external) f[i] += s_.template get<field::ExternalForce>()[i];
       }
@@ -522,8 +537,8 @@ private:
   }
 
   /// All contacts of grain i: its half-list row, then the planes.
-  DEMPS_DEM_INLINE void pair_row(std::size_t i, VecT* F, Ang* Q, std::int64_t& fresh, std::size_t& touching, std::size_t& wall_touching,
-                long& bad) {
+  DEMPS_DEM_INLINE void pair_row(std::size_t i, VecT* F, Ang* Q, const Block& own, std::int64_t& fresh, std::size_t& touching,
+                                 std::size_t& wall_touching, long& bad) {
     const auto& x = s_.template get<field::Position>();
     const auto& v = s_.template get<field::Velocity>();
     const auto& r = s_.template get<field::Radius>();
@@ -587,11 +602,17 @@ private:
       ++touching;
       const ContactResult<D, T> res = law_.force(c, st, dt_);
       Fi += res.force;
-      F[j] -= res.force;
+      Ang tj = zero_ang();  // the reaction torque on j (stays zero without rotation)
       if constexpr (rotates) {
         const Ang tq = torque_of(c.normal, res.force);  // lever +r_i n on i, -r_j n with -F on j
         Qi += ri * tq;
-        Q[j] += r[j] * tq;
+        tj = r[j] * tq;
+      }
+      if (j >= own.lo && j < own.hi) {
+        F[j] -= res.force;
+        if constexpr (rotates) Q[j] += tj;
+      } else {
+        own.spill->push_back(Spill{Index(j), VecT(-res.force), tj});
       }
     }
     if (!fi) {
@@ -746,8 +767,7 @@ private:
   std::vector<VecT> x_at_build_;
   std::vector<VecT> fc_old_;
   std::vector<Ang> tq_old_;
-  std::vector<std::vector<VecT>> buffers_;
-  std::vector<std::vector<Ang>> tbuffers_;
+  std::vector<SpillList> spills_;
   T dt_ = 0, tc_ = 0, skin_ = 0;
   double time_ = 0;
   long steps_ = 0, rebuilds_ = 0;
