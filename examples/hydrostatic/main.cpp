@@ -185,6 +185,9 @@ int main(int argc, char** argv) {
     if (c.width < 4 * c.f.l0 || c.depth < 4 * c.f.l0)
       throw InvalidParameter("--width/--depth", fmt::format("{}/{}", c.width, c.depth), fmt::format(">= 4 l0 = {}", 4 * c.f.l0));
     examples::validate(c.f);
+    if (c.rest_imbalance_at > c.f.end_time)
+      throw InvalidParameter("--rest-imbalance-at", fmt::format("{}", c.rest_imbalance_at),
+                             fmt::format("<= --end-time = {} (or 0: off)", c.f.end_time));
     parallel::set_threads(c.f.threads);
     std::filesystem::create_directories(c.f.out);
     examples::dispatch_fluid(c.f, [&]<class Fluid>() { run<Fluid>(c); });
