@@ -56,10 +56,8 @@ RestImbalance<typename Fluid::scalar> rest_imbalance(const Fluid& fluid) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (kind[i] == std::uint8_t(ParticleKind::Fluid)) lowest = std::min(lowest, -down.dot(x[i]));
   RestImbalance<T> out;
-  std::vector<T> sum2, sum_along;
-  std::vector<Vec<D, T>> sum_vec;
-  T total2 = 0;
-  std::size_t total = 0;
+  std::vector<T> sum2;             // per layer: sum of |a|^2
+  std::vector<Vec<D, T>> sum_vec;  // per layer: sum of a
   const T unit = dt * g_norm;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
@@ -67,24 +65,24 @@ RestImbalance<typename Fluid::scalar> rest_imbalance(const Fluid& fluid) {
     if (k >= out.layers.size()) {
       out.layers.resize(k + 1);
       sum2.resize(k + 1, T(0));
-      sum_along.resize(k + 1, T(0));
       sum_vec.resize(k + 1, Vec<D, T>::Zero());
     }
     const Vec<D, T> a = u[i] / unit;
     sum2[k] += a.squaredNorm();
-    sum_along[k] += a.dot(down);
     sum_vec[k] += a;
     ++out.layers[k].count;
-    total2 += a.squaredNorm();
-    ++total;
   }
+  T total2 = 0;
+  std::size_t total = 0;
   for (std::size_t k = 0; k < out.layers.size(); ++k) {
     auto& layer = out.layers[k];
     layer.height = T(k);
+    total2 += sum2[k];
+    total += layer.count;
     if (layer.count == 0) continue;
-    layer.rms = std::sqrt(sum2[k] / T(layer.count));
-    layer.mean_along_g = sum_along[k] / T(layer.count);
     const Vec<D, T> mean = sum_vec[k] / T(layer.count);
+    layer.rms = std::sqrt(sum2[k] / T(layer.count));
+    layer.mean_along_g = mean.dot(down);
     layer.fluctuation = std::sqrt(std::max(T(0), layer.rms * layer.rms - mean.squaredNorm()));
   }
   out.rms = total > 0 ? std::sqrt(total2 / T(total)) : T(0);
