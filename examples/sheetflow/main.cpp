@@ -161,7 +161,7 @@ void run(const Options& o) {
   double u_grain_now = std::numeric_limits<double>::quiet_NaN();
   // the time series is appended as the run goes (a run stopped by a failure keeps what it had)
   io::CsvAppender series(std::filesystem::path(o.out) / "timeseries.csv",
-                         {"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy"},
+                         {"t", "u_grain_mean", "u_fluid_mean", "grain_kinetic_energy", "fluid_steps"},
                          restart ? io::CsvAppender::Mode::append : io::CsvAppender::Mode::truncate,
                          double(solver.time()));
   std::vector<std::int64_t> last_collisions(n_grains, 0), dcoll(n_grains, 0);
@@ -174,6 +174,8 @@ void run(const Options& o) {
   std::vector<V> gravity_force(n_grains);
   const double t0 = double(solver.time());
   double last_sample = t0, next_sample = restart ? examples::first_multiple_from(t0, o.sample_every) : 0.0;
+  // the first and the last sample of the profiles' window: its mean fluid dt, the developed flow's
+  double window_t0 = -1, window_t1 = -1, window_steps0 = 0, window_steps1 = 0;
   double output_seconds = 0;
   if (restart && t0 > sample_start)
     std::printf("note: the profiles average from the restart at t = %.4g s, not from --sample-start = %.4g s\n", t0,
@@ -207,7 +209,7 @@ void run(const Options& o) {
         ++nf;
       }
     const double u_water_now = uf / double(std::max<std::size_t>(nf, 1));
-    series.row({t, u_grain_now, u_water_now, double(sv.grains().kinetic_energy())});
+    series.row({t, u_grain_now, u_water_now, double(sv.grains().kinetic_energy()), double(sv.steps())});
     for (std::size_t i = 0; i < vg.size(); ++i) {  // collisions since the last sample, by id (the DEM re-sorts)
       const auto k = std::size_t(id[i]);
       dcoll[i] = coll[i] - last_collisions[k];
@@ -215,6 +217,12 @@ void run(const Options& o) {
       gravity_force[i] = sv.grains().gravity_force(Index(i));
     }
     if (t >= sample_start && t > last_sample) {
+      if (window_t0 < 0) {
+        window_t0 = t;
+        window_steps0 = double(sv.steps());
+      }
+      window_t1 = t;
+      window_steps1 = double(sv.steps());
       steady.add(t, u_grain_now);
       steady_water.add(t, u_water_now);
       grain_prof.add_sample(gs.template get<dem::field::Position>(), vg, gs.template get<dem::field::Radius>(), fxd,
@@ -259,17 +267,23 @@ void run(const Options& o) {
     bed_c = double(diagnostics::bed_concentration<double>(rows, diagnostics::BedConcentrationParameters<double>{}).concentration);
   }
   // the paper-scale projection: the same cost per particle-step and grain-step, the paper's counts, the
-  // same mean dt and DEM sub-steps per fluid step (a first-order estimate; docs/results/sheetflow.md)
+  // same DEM sub-steps per fluid step, and this channel's fluid dt: the profiles' window's mean when it
+  // holds steps (developed flow), else the run's. A first-order estimate, and a low one: the paper's
+  // wider and deeper channel runs faster and takes smaller steps (docs/results/sheetflow.md, "Session 14").
   // (a restarted run's timings cover only the steps since the restart)
   const double steps = double(solver.steps()) - steps_before;
   const double mean_dt = (double(solver.time()) - t0) / std::max(steps, 1.0);
+  const double window_dt = window_steps1 > window_steps0 ? (window_t1 - window_t0) / (window_steps1 - window_steps0)
+                                                         : std::numeric_limits<double>::quiet_NaN();
+  const bool dt_from_window = std::isfinite(window_dt);
+  const double projection_dt = dt_from_window ? window_dt : mean_dt;
   const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps()) - dem_steps_before;
   const auto& ct = solver.timings();
   const double fluid_cost = ct.fluid / std::max(steps * fluid_total, 1.0);
   const double dem_cost = ct.dem / std::max(dem_steps * double(n_grains), 1.0);
   const double coupling_cost = ct.coupling / std::max(steps * fluid_total, 1.0);
   const double paper_fluid = 123462.0 * fluid_total / double(std::max<std::size_t>(n_fluid, 1)), paper_grains = 98318;
-  const double paper_steps = 30.0 / mean_dt, paper_substeps = dem_steps / std::max(steps, 1.0);
+  const double paper_steps = 30.0 / projection_dt, paper_substeps = dem_steps / std::max(steps, 1.0);
   const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
 
   auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
@@ -290,6 +304,8 @@ void run(const Options& o) {
       .metric("bed_packing_poured", bed.packing)
       .metric("profile_samples", double(grain_prof.samples()))
       .metric("particle_steps_per_s", (fluid_total + double(n_grains)) * steps / wall_s)
+      .metric("dt_mean", mean_dt)
+      .metric("dt_mean_window", window_dt)
       .metric("projected_paper_scale_30s_hours", projected / 3600);
   sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
@@ -300,12 +316,15 @@ void run(const Options& o) {
       .parameter("steady_confidence", double(steady.parameters().confidence))
       .parameter("steady_scale_floor", double(steady.parameters().scale_floor))
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
+      .parameter("projection_dt_from", std::string(dt_from_window ? "window" : "run"))
       .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
   std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f); water %.4f m/s, %s "
-              "(%+.3f +- %.3f); bed concentration %.3f; projected paper-scale 30 s run on this machine: %.1f h\n",
+              "(%+.3f +- %.3f); bed concentration %.3f; projected paper-scale 30 s run on this machine: %.1f h at dt = "
+              "%.3g ms (%s)\n",
               double(verdict.mean), diagnostics::to_string(verdict.steadiness), double(verdict.drift),
               double(verdict.half_width), double(water_verdict.mean), diagnostics::to_string(water_verdict.steadiness),
-              double(water_verdict.drift), double(water_verdict.half_width), bed_c, projected / 3600);
+              double(water_verdict.drift), double(water_verdict.half_width), bed_c, projected / 3600,
+              1e3 * projection_dt, dt_from_window ? "the profiles' window" : "the whole run; no sample in the window");
   io::finish_run(sum, o.out);
 }
 

@@ -1,6 +1,6 @@
 // examples/sheetflow end to end on a tiny channel: the steady tests of the grains and of the water see the
 // samples of the profiles' window, the same ones timeseries.csv lists (the means agree), and each verdict is
-// one of steady, drifting or neither.
+// one of steady, drifting or neither; the projection's dt is the window's, from its first and last sample.
 #include "example_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -32,6 +32,15 @@ TEST_CASE("sheetflow: the grains' and the water's steady tests average the profi
   }
   REQUIRE(n >= 5);
   CHECK(summary_metric(s, "u_grain_mean") == Approx(sum_grain / n).epsilon(1e-9));
+  // the window's mean dt (the projection's) from its first and last sample's time and step count
+  REQUIRE(ts.count("fluid_steps") == 1);
+  std::size_t first = 0;
+  while (ts["t"][first] < sample_start) ++first;
+  const std::size_t last = ts["t"].size() - 1;
+  const double window_dt = (ts["t"][last] - ts["t"][first]) / (ts["fluid_steps"][last] - ts["fluid_steps"][first]);
+  CHECK(summary_metric(s, "dt_mean_window") == Approx(window_dt).epsilon(1e-6));
+  CHECK(summary_metric(s, "dt_mean") > 0);
+  CHECK(s.find("\"projection_dt_from\": \"window\"") != std::string::npos);
   CHECK(summary_metric(s, "u_water_mean") == Approx(sum_water / n).epsilon(1e-9));
   CHECK(summary_metric(s, "u_water_mean") > 0);  // the water starts to run down the slope
 
