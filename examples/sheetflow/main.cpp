@@ -33,6 +33,7 @@ struct Options {
   double band_d = 3, vtk_every = 0.05;
   double dem_dt_ratio = 50;  // collision time / DEM step (GrainsParameters::dt_ratio)
   double alpha_ds = mps::FluidParams<3, double>{}.alpha_ds;  // DS constant; Courant number 1 - alpha_ds (eq. 17)
+  double courant = 0;                                         // 0: eq. (17)'s 1 - alpha_ds
   double side_window_d = 1;  // height of eq. (24)'s counting window [d]
   double side_fraction = 0;  // visible share of a grain's disc for it to count in eq. (24); 0 = its centre shows
   int threads = 0;
@@ -111,6 +112,7 @@ void run(const Options& o) {
   fp.gravity = gravity;
   fp.dt_max = 0.2 * o.l0 / 0.5;
   fp.alpha_ds = o.alpha_ds;
+  fp.courant = o.courant;
   fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
   typename Grains::Parameters gp;
   gp.gravity = gravity;
@@ -311,7 +313,8 @@ void run(const Options& o) {
       .metric("projected_paper_scale_30s_hours", projected / 3600);
   sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
-      .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("alpha_ds", double(fluid.params().alpha_ds)).parameter("restitution", o.restitution)
+      .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("alpha_ds", double(fluid.params().alpha_ds))
+      .parameter("restitution", o.restitution)
       .parameter("mu_deposit", o.mu_deposit).parameter("mu_sheet", o.mu_sheet).parameter("side_window_d", o.side_window_d)
       .parameter("side_visible_fraction", o.side_fraction)
       .parameter("steady_tolerance", double(steady.parameters().tolerance))
@@ -351,6 +354,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--dem-dt-ratio", o.dem_dt_ratio, "collision time / DEM step (sub-steps per collision)").at_least(10.0).at_most(1e5);
   cli.add("--alpha-ds", o.alpha_ds, "DS constant alpha_DS (eq. 17; DS variants only); the fluid's Courant number is 1 - alpha_DS")
       .greater_than(0.0).less_than(1.0);
+  cli.add("--courant", o.courant, "the fluid's Courant number alpha_dt, apart from eq. (17) (0: 1 - alpha_DS)").at_least(0.0).at_most(1.0);
   cli.add("--mu-deposit", o.mu_deposit, "friction in the deposit (tan 21 deg)").at_least(0.0).at_most(10.0);
   cli.add("--pour-friction", o.mu_pour, "grain friction during the pour; lower packs denser (negative: --mu-deposit)").at_most(10.0);
   cli.add("--mu-sheet", o.mu_sheet, "friction in the sheet layer (tan 14 deg)").at_least(0.0).at_most(10.0);

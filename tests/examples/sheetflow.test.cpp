@@ -1,8 +1,8 @@
 // examples/sheetflow end to end on a tiny channel: the steady tests of the grains and of the water see the
 // samples of the profiles' window, the same ones timeseries.csv lists (the means agree), and each verdict is
 // one of steady, drifting or neither; the projection's dt is the window's, from its first and last sample.
-// --alpha-ds reaches the fluid (the summary echoes the fluid's own value) and is refused where it would be
-// ignored.
+// --alpha-ds and --courant reach the fluid (the summary echoes the fluid's own values), and --alpha-ds is
+// refused where it would be ignored.
 #include "example_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -56,15 +56,22 @@ TEST_CASE("sheetflow: the grains' and the water's steady tests average the profi
   CHECK(text_of(d / "run.log").find("; water ") != std::string::npos);  // the closing line names both verdicts
 }
 
-TEST_CASE("sheetflow --alpha-ds: taken by the DS variants, refused out of range or without DS", "[examples][sheetflow]") {
+TEST_CASE("sheetflow --alpha-ds and --courant: the fluid's step constants, refused out of range or without DS",
+          "[examples][sheetflow]") {
   const auto d = demps::test::fresh_dir("demps-sheetflow-alpha-ds");
   const std::string tiny = " --length 8 --width 4 --bed 3 --water 2 --settle-time 0.02 --threads 1";
   REQUIRE(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02 --alpha-ds 0.7",
                                    d / "run.log") == 0);
   CHECK(text_of(d / "summary.json").find("\"alpha_ds\": 0.7") != std::string::npos);
+  CHECK(text_of(d / "summary.json").find("\"courant\": 0.3") != std::string::npos);  // eq. (17): 1 - alpha_DS
+  REQUIRE(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02 --courant 0.25",
+                                   d / "run.log") == 0);
+  CHECK(text_of(d / "summary.json").find("\"courant\": 0.25") != std::string::npos);  // set apart from eq. (17)
   for (const std::string bad : {" --alpha-ds 1", " --alpha-ds 0", " --variant hl-hs-ecs --alpha-ds 0.7"}) {
     INFO(bad);
     CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02" + bad, d / "bad.log") != 0);
     CHECK(text_of(d / "bad.log").find("--alpha-ds") != std::string::npos);
   }
+  CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02 --courant 1.5", d / "bad.log") != 0);
+  CHECK(text_of(d / "bad.log").find("--courant") != std::string::npos);
 }
