@@ -9,6 +9,7 @@
 // Plots: /usr/bin/python3 examples/sheetflow/plot.py out/sheetflow
 #include "channel.hpp"
 #include "common/coupled_case.hpp"
+#include "common/validate_as_flags.hpp"
 
 #include <demps/diagnostics.hpp>
 #include <demps/io/cli.hpp>
@@ -72,6 +73,20 @@ void run(const Options& o) {
   c.bed = o.bed_d * o.d;
   c.water = o.water_d * o.d;
 
+  const V gravity(g * std::sin(theta), 0, -g * std::cos(theta));
+  typename Fluid::Params fp;
+  fp.l0 = o.l0;
+  fp.re_over_l0 = mps::default_re_over_l0<Fluid>;
+  fp.density = rho_l;
+  fp.viscosity = 1e-3;
+  fp.gravity = gravity;
+  fp.dt_max = 0.2 * o.l0 / 0.5;
+  fp.alpha_ds = o.alpha_ds;
+  fp.courant = o.courant;
+  fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
+  // what the composed fluid refuses (alpha_DS without DS), before the pour, under the flag's name
+  examples::validate_as_flags<Fluid>(fp, {{"alpha_ds", "--alpha-ds"}, {"courant", "--courant"}});
+
   typename Grains::LawParameters lp;
   lp.stiffness = o.stiffness;
   lp.restitution = o.restitution;
@@ -103,17 +118,6 @@ void run(const Options& o) {
   tank.re = o.l0 * mps::default_re_over_l0<Fluid>;
   tank.periodic = {true, false, false};
   tank.headroom = 0.25 * surface;
-  const V gravity(g * std::sin(theta), 0, -g * std::cos(theta));
-  typename Fluid::Params fp;
-  fp.l0 = o.l0;
-  fp.re_over_l0 = mps::default_re_over_l0<Fluid>;
-  fp.density = rho_l;
-  fp.viscosity = 1e-3;
-  fp.gravity = gravity;
-  fp.dt_max = 0.2 * o.l0 / 0.5;
-  fp.alpha_ds = o.alpha_ds;
-  fp.courant = o.courant;
-  fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
   typename Grains::Parameters gp;
   gp.gravity = gravity;
   gp.dt_ratio = o.dem_dt_ratio;
@@ -391,10 +395,6 @@ int main_impl(int argc, char** argv) {
   // at the default channel's ~2000 (docs/results/sheetflow.md, "Paper scale").
   if (o.ppe == "auto") o.ppe = o.paper_scale && o.variant == "enhanced" ? "amg" : "cg-jacobi";
   examples::check_ppe_choice(o.ppe, o.variant);
-  if (const double ds = mps::FluidParams<3, double>{}.alpha_ds;
-      o.alpha_ds != ds && o.variant != "enhanced" && o.variant != "hl-hs-ecs-ds")
-    throw InvalidParameter("--alpha-ds", fmt::format("{}", o.alpha_ds),
-                           fmt::format("the default ({}) unless --variant is enhanced or hl-hs-ecs-ds (the variants with DS)", ds));
   parallel::set_threads(o.threads);
   std::filesystem::create_directories(o.out);
   if (o.ppe == "amg") {

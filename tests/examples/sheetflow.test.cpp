@@ -71,7 +71,10 @@ TEST_CASE("sheetflow --alpha-ds and --courant: the fluid's step constants, refus
     INFO(bad);
     CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02" + bad, d / "bad.log") != 0);
     CHECK(text_of(d / "bad.log").find("--alpha-ds") != std::string::npos);
+    CHECK(text_of(d / "bad.log").find("pouring the bed") == std::string::npos);  // refused before the pour
   }
+  // the variant without DS: the fluid's own refusal (mps::Fluid::validate), under the flag's name
+  CHECK(text_of(d / "bad.log").find("no stabilisation is composed") != std::string::npos);
   CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02 --courant 1.5", d / "bad.log") != 0);
   CHECK(text_of(d / "bad.log").find("--courant") != std::string::npos);
 }

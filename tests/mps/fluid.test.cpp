@@ -69,6 +69,35 @@ TEST_CASE("fluid refuses bad parameters and bad particles before the first step"
   ps.re_over_l0 = 2.1;
   ps.source_relaxation = 0.2;
   CHECK_NOTHROW(S(box, ps));
+  // alpha_DS without a stabilisation would be read by nothing: refused by name, before anything is built;
+  // taken by the DS fluid and by the standard fluid's collision model (both set d_ij = alpha_DS l0)
+  auto with_alpha = [&](auto params) {
+    params.l0 = 0.02;
+    params.alpha_ds = 0.7;
+    return params;
+  };
+  using H = mps::HlHsEcsFluid<2, double>;
+  CHECK_THROWS_WITH(H::validate(with_alpha(H::Params{})),
+                    Catch::Contains("alpha_ds") && Catch::Contains("no stabilisation is composed"));
+  CHECK_THROWS_WITH(H(box, with_alpha(H::Params{})), Catch::Contains("alpha_ds"));
+  CHECK_THROWS_WITH(S(box, [&] {
+                      auto q = with_alpha(S::Params{});
+                      q.re_over_l0 = 2.1;
+                      return q;
+                    }()),
+                    Catch::Contains("alpha_ds"));
+  CHECK_NOTHROW(H(box, [&] {
+    auto q = with_alpha(H::Params{});
+    q.alpha_ds = H::Params{}.alpha_ds;  // the default, set explicitly, is no refusal
+    return q;
+  }()));
+  CHECK(F(box, with_alpha(F::Params{})).courant() == Approx(0.3));  // eq. (17): 1 - alpha_DS
+  using C = mps::StandardCmFluid<2, double>;
+  CHECK_NOTHROW(C::validate([&] {
+    auto q = with_alpha(C::Params{});
+    q.re_over_l0 = 2.1;
+    return q;
+  }()));
   F empty(box, p);
   CHECK_THROWS_WITH(empty.initialize(), Catch::Contains("fluid particles"));
   F outside(box, p);

@@ -114,6 +114,28 @@ public:
     return s;
   }
 
+  /// Refuses what this composition cannot take, before anything is built: the ranges of
+  /// FluidParams::validate, a source relaxation other than 1 for a source that has none, and an alpha_DS
+  /// other than the default for a fluid without stabilisation (nothing would read it, and the Courant number
+  /// would not follow eq. (17) either). Each would otherwise be ignored without a word. The constructor calls
+  /// it; a scene may call it first, before a costly setup.
+  static void validate(const Params& p) {
+    p.validate();
+    const Params defaults{};
+    if constexpr (!source_takes_relaxation) {
+      if (p.source_relaxation != defaults.source_relaxation)
+        throw InvalidParameter("source_relaxation", fmt::format("{}", p.source_relaxation),
+                               fmt::format("{} (the {} source has no relaxation)", defaults.source_relaxation,
+                                           Source::name));
+    }
+    if constexpr (!Stabilization::active) {
+      if (p.alpha_ds != defaults.alpha_ds)
+        throw InvalidParameter("alpha_ds", fmt::format("{}", p.alpha_ds),
+                               fmt::format("{} (no stabilisation is composed; set courant for the step)",
+                                           defaults.alpha_ds));
+    }
+  }
+
   Storage& particles() noexcept { return particles_; }
   const Storage& particles() const noexcept { return particles_; }
   const Params& params() const noexcept { return params_; }
@@ -451,7 +473,7 @@ public:
 
 private:
   static const Params& validated(const Params& p) {
-    p.validate();
+    validate(p);
     return p;
   }
 
@@ -485,15 +507,14 @@ private:
   void with_step_context(F&& f) {
     demps::with_step_context(f, step_ + 1, double(time_), particles_.template get<demps::field::Id>());
   }
-  /// The source with its runtime parameters when it takes them; a relaxation other than 1 for a source that
-  /// has none is refused, naming the source (it would otherwise be ignored without a word).
+  static constexpr bool source_takes_relaxation =
+      std::constructible_from<Source, const kernel::LatticeReference<T>&, const SourceParams<T>&>;
+  /// The source with its runtime parameters when it takes them (validate() has refused a relaxation for a
+  /// source that has none).
   static Source make_source(const kernel::LatticeReference<T>& ref, const Params& p) {
-    if constexpr (std::constructible_from<Source, const kernel::LatticeReference<T>&, const SourceParams<T>&>) {
+    if constexpr (source_takes_relaxation) {
       return Source(ref, SourceParams<T>{p.source_relaxation});
     } else {
-      if (p.source_relaxation != T(1))
-        throw InvalidParameter("source_relaxation", fmt::format("{}", p.source_relaxation),
-                               fmt::format("1 (the {} source has no relaxation)", Source::name));
       return Source(ref);
     }
   }
