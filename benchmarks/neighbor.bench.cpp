@@ -224,6 +224,19 @@ int main(int argc, char** argv) {
         fmt::print("               skip 20 % rows {}: {:.3g} pairs, {:.2f} of the full build's time\n", ms(t_skip),
                    double(part.pairs()), t_skip.median / t_full.median);
       }
+      {  // a solver's build between sorts: cell order once, then every particle moved up to 0.15 l0
+        std::vector<V> drifted = x;
+        std::uniform_real_distribution<double> step(-0.15 * l0, 0.15 * l0);
+        for (auto& p : drifted) {
+          p = box.wrap(V(p + V(step(gen), step(gen), step(gen))));
+          p[2] = std::clamp(p[2], 0.0, std::nextafter(side * l0, 0.0));  // z is closed
+        }
+        NeighborList dl;
+        cells.build(std::span<const V>(drifted), FullList{}, dl);
+        const Timing t_d = measure(reps, [&] { cells.build(std::span<const V>(drifted), FullList{}, dl); });
+        fmt::print("               drifted input  {}: full build after a 0.15 l0 drift, unsorted ({:.3g} pairs)\n",
+                   ms(t_d), double(dl.pairs()));
+      }
       if (threads == 1) {  // the general path: the same points in a random order
         std::vector<V> shuffled = x;
         std::shuffle(shuffled.begin(), shuffled.end(), gen);

@@ -8,6 +8,7 @@
 #include "demps/core/box.hpp"
 #include "demps/core/types.hpp"
 #include "demps/neighbor/cell_grid.hpp"
+#include "demps/neighbor/nearly_sorted.hpp"
 #include "demps/neighbor/neighbor_list.hpp"
 #include "demps/neighbor/pair_criterion.hpp"
 #include "demps/neighbor/simd_pack.hpp"
@@ -435,7 +436,7 @@ private:
               if (!Half || jo > io) out[m++] = jo;
             }
             n = m;
-            std::sort(out, out + n);
+            sort_nearly_sorted(out, out + n);  // the old cell order: out of place only where cells changed
             row_begin_[std::size_t(s)] = start;
           }
           sc.used += n;
