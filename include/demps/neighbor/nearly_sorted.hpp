@@ -4,7 +4,8 @@
 // particles that changed cells since then are out of place. Insertion sort costs O(n + inversions) there,
 // against O(n log n) for std::sort whatever the order. Its worst case, a row in random order (a build of
 // shuffled positions), is bounded: past `budget_per_element` element moves per element it hands the rest
-// to std::sort, so a shuffled row costs at most a few times that budget more than std::sort alone.
+// to std::sort, so a row costs at most that many moves per element more than std::sort alone (a shuffled
+// 3.1 l0 build: +15 %; a drifted one: -43 %; benchmarks/README.md, "rows between sorts").
 #include <algorithm>
 #include <cstddef>
 
