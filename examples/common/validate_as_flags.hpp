@@ -5,6 +5,7 @@
 #include <demps/core/errors.hpp>
 
 #include <initializer_list>
+#include <string>
 #include <string_view>
 #include <utility>
 

@@ -59,6 +59,5 @@ TEST_CASE("sort_nearly_sorted sorts rows of any order as std::sort does", "[neig
   // a zero budget falls back at the first move and still sorts
   std::vector<Index> v{5, 4, 3, 2, 1, 0};
   sort_nearly_sorted(v.begin(), v.end(), 0);
-  CHECK(v == sorted_copy(v));
-  CHECK(std::is_sorted(v.begin(), v.end()));
+  CHECK(v == std::vector<Index>{0, 1, 2, 3, 4, 5});
 }
