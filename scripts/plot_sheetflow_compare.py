@@ -5,21 +5,17 @@ grain mean-velocity profiles, one colour per run.
     /usr/bin/python3 scripts/plot_sheetflow_compare.py RUN [RUN ...] [--labels A,B,...] --out FILE.png
 
 Each RUN is an output directory of examples/sheetflow (timeseries.csv, profiles.csv, fluid_center.csv).
+The CSV helpers are those of examples/sheetflow/plot.py (one run's plots).
 """
 import argparse
-import csv
 import os
+import sys
 
-import matplotlib
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "sheetflow"))
+from plot import occupied, pick, plt, read  # noqa: E402  (plot.py selects the Agg backend)
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+AXES = [("t [s]", "water mean u [m/s]"), ("t [s]", "grain cross-section mean u [m/s]"),
+        ("fluid u, centre plane [m/s]", "z [m]"), ("grain u [m/s]", "z [m]")]
 
 
 def main():
@@ -31,28 +27,20 @@ def main():
     labels = a.labels.split(",") if a.labels else [os.path.basename(os.path.normpath(r)) for r in a.runs]
     if len(labels) != len(a.runs):
         ap.error(f"--labels gives {len(labels)} labels for {len(a.runs)} runs")
-    fig, axs = plt.subplots(1, 4, figsize=(16, 4.2))
+    fig, axs = plt.subplots(1, len(AXES), figsize=(16, 4.2))
     for run, label in zip(a.runs, labels):
         ts = read(os.path.join(run, "timeseries.csv"))
-        line = axs[0].plot(ts["t"], ts["u_fluid_mean"], lw=1, label=label)[0]
-        axs[1].plot(ts["t"], ts["u_grain_mean"], lw=1, color=line.get_color(), label=label)
+        colour = axs[0].plot(ts["t"], ts["u_fluid_mean"], lw=1, label=label)[0].get_color()
+        axs[1].plot(ts["t"], ts["u_grain_mean"], lw=1, color=colour, label=label)
         fc = read(os.path.join(run, "fluid_center.csv"))
-        keep = [i for i, s in enumerate(fc["samples"]) if s > 0]
-        axs[2].plot([fc["u_mean"][i] for i in keep], [fc["z"][i] for i in keep], "o-", ms=2,
-                    color=line.get_color(), label=label)
+        z, u = pick(fc, ["z", "u_mean"], occupied(fc))
+        axs[2].plot(u, z, "o-", ms=2, color=colour, label=label)
         p = read(os.path.join(run, "profiles.csv"))
-        keep = [i for i, g in enumerate(p["grains_mean"]) if g > 0]
-        axs[3].plot([p["u_mean"][i] for i in keep], [p["z"][i] for i in keep], "o-", ms=2, color=line.get_color(),
-                    label=label)
-    axs[0].set_xlabel("t [s]")
-    axs[0].set_ylabel("water mean u [m/s]")
-    axs[1].set_xlabel("t [s]")
-    axs[1].set_ylabel("grain cross-section mean u [m/s]")
-    axs[2].set_xlabel("fluid u, centre plane [m/s]")
-    axs[2].set_ylabel("z [m]")
-    axs[3].set_xlabel("grain u [m/s]")
-    axs[3].set_ylabel("z [m]")
-    for ax in axs:
+        z, u = pick(p, ["z", "u_mean"], occupied(p, "grains_mean"))
+        axs[3].plot(u, z, "o-", ms=2, color=colour, label=label)
+    for ax, (xlabel, ylabel) in zip(axs, AXES):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(a.out, dpi=110)
