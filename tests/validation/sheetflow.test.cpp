@@ -2,6 +2,7 @@
 // its results: a statistically steady state, an immobile bed with a concentration of 0.55-0.64, a sheet layer
 // above it where the mean velocity rises with an inflection, the collision rate peaks and the contact force
 // declines upwards. Runs the example program (built with the examples) and reads its outputs.
+// Second case (~15 min): the water's developed mean velocity at the default step against half the step.
 #include "../examples/example_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -68,4 +69,26 @@ TEST_CASE("default sheetflow: steady state, immobile bed and sheet layer", "[val
   CHECK(peak != b.back());           // ... and below the top of the moving layer
   // the contact force (x, per grain) declines in magnitude from the peak of collisions upwards
   CHECK(std::abs(fc[b.back()]) < std::abs(fc[peak]) + 1e-12);
+}
+
+// The channel's water at the default Courant number (0.2, eq. 17) and at half of it, 6 s each, averaged over
+// 4-6 s (the water is steady from ~4 s on; docs/results/sheetflow.md, "Session 11"). A first-order scheme
+// whose step error is small at the default changes by little when the step halves; the criterion is 5 % of
+// the default's value. Measured in session 15: 0.372 against 0.335 m/s, 10 % (the flow is first order in dt
+// with a large constant: docs/results/sheetflow.md, "Session 15: the developed flow depends on the time step").
+TEST_CASE("sheetflow: the water's developed velocity is converged in the time step", "[validation][sheetflow]") {
+  auto water = [](const std::string& name, const std::string& flags) {
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / ("demps_validation_sheetflow_" + name);
+    std::filesystem::remove_all(out);
+    const std::string cmd = std::string(DEMPS_EXAMPLES_DIR) + "/sheetflow --quiet --end-time 6 --sample-start 4 " +
+                            flags + " --out " + out.string() + " > " + (out.string() + ".log") + " 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const auto summary = out / "summary.json";
+    REQUIRE(json_number(summary, "water_steady") == 1.0);  // each run on its own plateau, or the comparison is moot
+    return json_number(summary, "u_water_mean");
+  };
+  const double u_default = water("dt", ""), u_half = water("half_dt", "--courant 0.1");
+  INFO("water mean " << u_default << " m/s at the default step, " << u_half << " m/s at half of it");
+  REQUIRE(u_default > 0.1);
+  CHECK(std::abs(u_half - u_default) <= 0.05 * u_default);
 }
