@@ -2,7 +2,7 @@
 // its results: a statistically steady state, an immobile bed with a concentration of 0.55-0.64, a sheet layer
 // above it where the mean velocity rises with an inflection, the collision rate peaks and the contact force
 // declines upwards. Runs the example program (built with the examples) and reads its outputs.
-// Second case (~15 min): the water's developed mean velocity at the default step against half the step.
+// Second case (~8 min on 2 cores): the water's developed mean velocity at the default step against half the step.
 #include "../examples/example_support.hpp"
 
 #include <catch2/catch.hpp>
