@@ -3,6 +3,7 @@
 // checkpoints and the closing summary. Each example keeps only its scene and its metrics.
 #include "common/checkpointing.hpp"
 #include "common/ppe_choice.hpp"
+#include "common/validate_as_flags.hpp"
 
 #include <demps/core/parallel.hpp>
 #include <demps/core/timer.hpp>
@@ -59,13 +60,10 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   add_checkpoint_flags(cli, f.checkpoint);
 }
 
-/// The combinations add_mps_flags cannot refuse flag by flag; call after parsing, before any output.
-inline void validate(const MpsFlags& f) {
-  check_ppe_choice(f.ppe, f.variant);
-  if (f.source_relaxation != 1.0 && f.variant != "standard" && f.variant != "standard-cm")
-    throw InvalidParameter("--source-relaxation", fmt::format("{}", f.source_relaxation),
-                           fmt::format("1 with --variant {} (its source has no relaxation; standard and standard-cm have)", f.variant));
-}
+/// The combinations add_mps_flags cannot refuse flag by flag; call after parsing, before any output. What
+/// a fluid composition cannot take (a source relaxation for a source without one) the fluid itself refuses,
+/// in gravity_case_params.
+inline void validate(const MpsFlags& f) { check_ppe_choice(f.ppe, f.variant); }
 
 /// Calls fn.template operator()<Fluid>() for the fluid type named by flags (variant x dimension x PPE
 /// solver, double).
@@ -97,6 +95,7 @@ typename Fluid::Params gravity_case_params(const MpsFlags& f, double g, double s
   p.surface.beta = T(f.surface_beta);
   p.surface.gamma = T(f.surface_gamma);
   p.source_relaxation = T(f.source_relaxation);
+  validate_as_flags<Fluid>(p, {{"source_relaxation", "--source-relaxation"}});  // the fluid's own refusal, by flag
   return p;
 }
 

@@ -85,7 +85,7 @@ void run(const Options& o) {
   fp.courant = o.courant;
   fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
   // what the composed fluid refuses (alpha_DS without DS), before the pour, under the flag's name
-  examples::validate_as_flags<Fluid>(fp, {{"alpha_ds", "--alpha-ds"}, {"courant", "--courant"}});
+  examples::validate_as_flags<Fluid>(fp, {{"alpha_ds", "--alpha-ds"}});
 
   typename Grains::LawParameters lp;
   lp.stiffness = o.stiffness;

@@ -1,5 +1,6 @@
 // examples/hydrostatic end to end: --rest-imbalance-at writes the one-step imbalance per layer and its
-// metric, and a time after the run's end is refused up front, naming the flag.
+// metric, and a time after the run's end is refused up front, naming the flag. A source relaxation for a
+// variant whose source has none is the fluid's own refusal (mps::Fluid::validate), under the flag's name.
 #include "example_support.hpp"
 
 namespace fs = std::filesystem;
@@ -24,4 +25,20 @@ TEST_CASE("hydrostatic --rest-imbalance-at: rest_imbalance.csv and its metric", 
   CHECK(run_example("hydrostatic", "--out " + d.string() + common + " --end-time 0.1 --rest-imbalance-at 0.2",
                     d / "late.log") != 0);
   CHECK(text_of(d / "late.log").find("--rest-imbalance-at") != std::string::npos);
+}
+
+TEST_CASE("hydrostatic --source-relaxation: taken by the standard source, refused by the others", "[examples]") {
+  const fs::path d = fresh_dir("demps-hydrostatic-source-relaxation");
+  const std::string common = " --dim 2 --l0 0.02 --width 0.2 --depth 0.2 --threads 1 --end-time 0.01";
+  CHECK(run_example("hydrostatic", "--out " + d.string() + common + " --variant standard-cm --source-relaxation 0.2",
+                    d / "run.log") == 0);
+  for (const std::string variant : {"enhanced", "hl-hs-ecs"}) {
+    INFO(variant);
+    CHECK(run_example("hydrostatic", "--out " + d.string() + common + " --variant " + variant +
+                                         " --source-relaxation 0.2",
+                      d / "bad.log") != 0);
+    const std::string log = text_of(d / "bad.log");
+    CHECK(log.find("--source-relaxation") != std::string::npos);
+    CHECK(log.find("source has no relaxation") != std::string::npos);
+  }
 }
