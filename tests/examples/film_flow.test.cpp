@@ -1,0 +1,46 @@
+// examples/film_flow end to end, on a short start-up of a viscous film (nu = 1e-3, 0.3 s of the 1.2 s
+// viscous time): the files and metrics are there, the reference the example writes is the closed form, and
+// the simulated film accelerates like it (within a quarter: the floor's slip puts today's film 11-15 % ahead,
+// docs/results/mps.md "Film flow"). Bad geometry is refused up front, naming the flag.
+#include "example_support.hpp"
+
+#include <demps/mps/film_flow.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace fs = std::filesystem;
+using namespace demps::test;
+
+TEST_CASE("film_flow: a viscous film's start-up against the closed form", "[examples]") {
+  const fs::path d = fresh_dir("demps-film-flow");
+  const double nu = 1e-3, slope = 2.86, depth = 0.035;
+  REQUIRE(run_example("film_flow", "--out " + d.string() + " --dim 2 --nu 1e-3 --slope 2.86 --end-time 0.3 --threads 1",
+                      d / "run.log") == 0);
+  const demps::mps::GravityFilm<double> film(depth, 9.81 * std::sin(slope * std::numbers::pi / 180), nu);
+  const auto series = read_csv_columns(d / "mean_velocity.csv");
+  REQUIRE(series.count("u_mean_exact") == 1);
+  const auto& t = series.at("t");
+  REQUIRE(t.size() > 20);
+  for (std::size_t k = t.size() / 4; k < t.size(); k += t.size() / 8) {
+    INFO("t = " << t[k]);
+    // the reference at the particles' heights is the closed form's depth mean (the rows fill [0, H] evenly)
+    CHECK(series.at("u_mean_exact")[k] == Approx(film.mean_velocity(t[k])).epsilon(0.02));
+    CHECK(series.at("u_mean")[k] == Approx(series.at("u_mean_exact")[k]).epsilon(0.25));
+  }
+  const auto profile = read_csv_columns(d / "profiles.csv");
+  CHECK(profile.at("z").size() == 10);  // 0.035 m in rows of 3.5 mm
+  const std::string summary = text_of(d / "summary.json");
+  CHECK(summary_metric(summary, "viscous_time") == Approx(film.viscous_time()));
+  CHECK(summary_metric(summary, "mean_velocity_over_exact") > 0.75);
+  CHECK(summary_metric(summary, "mean_velocity_over_exact") < 1.25);
+  CHECK(summary_metric(summary, "steady_fraction") == Approx(film.mean_velocity(0.3) / (film.velocity_scale() / 3)));
+}
+
+TEST_CASE("film_flow refuses a periodic length shorter than two kernel supports", "[examples]") {
+  const fs::path d = fresh_dir("demps-film-flow-bad");
+  CHECK(run_example("film_flow", "--out " + d.string() + " --length 0.01 --end-time 0.01", d / "bad.log") != 0);
+  CHECK(text_of(d / "bad.log").find("--length") != std::string::npos);
+  CHECK(run_example("film_flow", "--out " + d.string() + " --dim 3 --width 0.01 --end-time 0.01", d / "bad.log") != 0);
+  CHECK(text_of(d / "bad.log").find("--width") != std::string::npos);
+}

@@ -1,0 +1,68 @@
+// The closed-form start-up of a film on an incline (mps/film_flow.hpp): it must solve u_t = nu u_zz + g_s
+// (checked by finite differences in z and t, not by restating the series), hold u(0) = 0 and u_z(H) = 0,
+// start from rest and end on the parabola, and its depth mean must be the integral of its profile.
+#include <catch2/catch.hpp>
+#include <demps/core/errors.hpp>
+#include <demps/mps/film_flow.hpp>
+
+#include <cmath>
+
+using namespace demps;
+
+namespace {
+const double H = 0.035, gs = 0.0245, nu = 1e-4;
+}
+
+TEST_CASE("the film solves the diffusion equation with its body force", "[mps][film_flow]") {
+  const mps::GravityFilm<double> film(H, gs, nu);
+  const double T = film.viscous_time();
+  const double dz = 1e-4 * H, dt = 1e-5 * T;
+  for (double t : {0.02 * T, 0.1 * T, 0.5 * T})
+    for (double zeta : {0.1, 0.4, 0.8}) {
+      const double z = zeta * H;
+      const double u_t = (film.velocity(z, t + dt) - film.velocity(z, t - dt)) / (2 * dt);
+      const double u_zz = (film.velocity(z + dz, t) - 2 * film.velocity(z, t) + film.velocity(z - dz, t)) / (dz * dz);
+      INFO("t/T = " << t / T << ", z/H = " << zeta);
+      CHECK(u_t == Approx(nu * u_zz + gs).margin(1e-5 * gs));
+    }
+}
+
+TEST_CASE("the film is at rest at the floor and free of shear at the surface", "[mps][film_flow]") {
+  const mps::GravityFilm<double> film(H, gs, nu);
+  const double U = film.velocity_scale(), T = film.viscous_time(), dz = 1e-5 * H;
+  for (double t : {0.01 * T, 0.2 * T, 2.0 * T}) {
+    CHECK(std::abs(film.velocity(0, t)) < 1e-12 * U);
+    const double slope_at_top = (film.velocity(H, t) - film.velocity(H - dz, t)) / dz;  // one-sided: O(dz)
+    CHECK(std::abs(slope_at_top) * H < 1e-4 * U);
+  }
+}
+
+TEST_CASE("the film starts from rest and ends on the parabola", "[mps][film_flow]") {
+  const mps::GravityFilm<double> film(H, gs, nu);
+  const double U = film.velocity_scale();
+  CHECK(U == Approx(gs * H * H / nu));
+  for (double zeta : {0.05, 0.5, 1.0}) {
+    CHECK(std::abs(film.velocity(zeta * H, 0)) < 1e-6 * U);  // the series at t = 0 is truncated
+    CHECK(film.velocity(zeta * H, 20 * film.viscous_time()) == Approx(U * (zeta - zeta * zeta / 2)).epsilon(1e-12));
+  }
+  CHECK(std::abs(film.mean_velocity(0)) < 1e-12 * U);
+  CHECK(film.mean_velocity(20 * film.viscous_time()) == Approx(U / 3).epsilon(1e-12));
+  CHECK(film.velocity(H, 20 * film.viscous_time()) == Approx(U / 2).epsilon(1e-12));
+}
+
+TEST_CASE("the film's depth mean is the mean of its profile", "[mps][film_flow]") {
+  const mps::GravityFilm<double> film(H, gs, nu);
+  const double T = film.viscous_time();
+  const int n = 2000;  // midpoint rule, error O(1/n^2)
+  for (double t : {0.01 * T, 0.1 * T, 1.0 * T}) {
+    double sum = 0;
+    for (int k = 0; k < n; ++k) sum += film.velocity((k + 0.5) / n * H, t);
+    CHECK(sum / n == Approx(film.mean_velocity(t)).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("the film refuses a non-positive depth, gravity or viscosity", "[mps][film_flow]") {
+  CHECK_THROWS_AS(mps::GravityFilm<double>(0, gs, nu), InvalidParameter);
+  CHECK_THROWS_AS(mps::GravityFilm<double>(H, -1, nu), InvalidParameter);
+  CHECK_THROWS_WITH(mps::GravityFilm<double>(H, gs, 0), Catch::Contains("nu"));
+}
