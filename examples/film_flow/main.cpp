@@ -4,7 +4,7 @@
 // liquid uses except the grains and the side walls: viscosity, a no-slip floor, the free surface, periodic
 // axes, tilted gravity; and the time step the Courant number sets, so a step study isolates the fluid.
 //   film_flow --out out/film_flow [--dim 2|3] [--l0 0.0035] [--depth 0.035] [--nu 5e-5] [--slope 0.143]
-//             [--courant 0.2] [--variant enhanced]
+//             [--courant 0.2] [--variant enhanced] [--wall-velocity zero|extrapolated]
 // The defaults give a steady surface velocity of 0.30 m/s (the sheetflow's upper water), Re = <u> H / nu = 140,
 // a viscous time H^2 / nu = 24.5 s and an end time of two of them (the depth mean within 0.7 % of steady).
 // Floor: the no-slip plane is the wall's face z = 0, half a spacing below the first fluid row; the depth is
@@ -34,6 +34,7 @@ struct Case {
   double depth = 0.035, length = 0.07, width = 0.028;  // width: 3D only
   double nu = 5e-5, slope_deg = 0.143, courant = 0, g = 9.81;
   double sample_every = 0.01;
+  std::string wall_velocity = "zero";
 };
 
 template <class Fluid>
@@ -58,6 +59,7 @@ void run(const Case& c) {
   p.gravity[D - 1] = T(-c.g * std::cos(theta));
   p.viscosity = T(c.nu) * p.density;
   p.courant = T(c.courant);
+  p.wall_velocity = mps::wall_velocity_from_name(c.wall_velocity, "--wall-velocity");
   examples::validate_as_flags<Fluid>(p, {{"courant", "--courant"}});
 
   V size = V::Constant(T(double(scene::cells_in(T(c.width), l0)) * double(l0)));
@@ -147,7 +149,8 @@ void run(const Case& c) {
       .metric("mean_velocity_exact", window_exact / double(window_samples));
   s.parameter("depth", H).parameter("length", double(size[0])).parameter("width", D == 3 ? double(size[1]) : 0.0)
       .parameter("nu", c.nu).parameter("slope_deg", c.slope_deg).parameter("reynolds", U / 3 * H / c.nu)
-      .parameter("viscous_time", film.viscous_time());
+      .parameter("viscous_time", film.viscous_time())
+      .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
   std::printf("film_flow %s %dD: <u> %.4f m/s, exact %.4f (ratio %.4f), profile error %.4f of U/2, dt %.3e s (%ld steps)\n",
               Fluid::variant().c_str(), D, window_mean / double(window_samples), window_exact / double(window_samples),
               ratio, std::sqrt(profile_sq / double(rows)) / (U / 2), window_dt / double(window_samples), fluid.steps());
@@ -169,6 +172,8 @@ int main(int argc, char** argv) {
     cli.add("--nu", c.nu, "kinematic viscosity [m^2/s]").greater_than(0.0).at_most(10.0);
     cli.add("--slope", c.slope_deg, "slope of the floor [deg]").greater_than(0.0).less_than(90.0);
     cli.add("--courant", c.courant, "the fluid's Courant number alpha_dt (0: the variant's default)").at_least(0.0).at_most(1.0);
+    cli.add("--wall-velocity", c.wall_velocity, "what the floor carries into the viscous term (mps::WallVelocity)")
+        .one_of({"zero", "extrapolated"});
     cli.add("--sample-every", c.sample_every, "simulated time between samples of the velocity [s]").greater_than(0.0);
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     const double re = 3.1 * c.f.l0;  // the widest kernel of any variant: a periodic axis must hold two supports

@@ -25,7 +25,7 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", ppe_density = "pair";
+  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", ppe_density = "pair", wall_velocity = "zero";
   examples::CouplingFlags coupling;
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;
@@ -84,6 +84,7 @@ void run(const Options& o) {
   fp.alpha_ds = o.alpha_ds;
   fp.courant = o.courant;
   fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
+  fp.wall_velocity = mps::wall_velocity_from_name(o.wall_velocity, "--wall-velocity");
   // what the composed fluid refuses (alpha_DS without DS), before the pour, under the flag's name
   examples::validate_as_flags<Fluid>(fp, {{"alpha_ds", "--alpha-ds"}});
 
@@ -326,7 +327,8 @@ void run(const Options& o) {
       .parameter("steady_scale_floor", double(steady.parameters().scale_floor))
       .parameter("pour_friction", o.mu_pour >= 0 ? o.mu_pour : o.mu_deposit).parameter("paper_scale", o.paper_scale)
       .parameter("projection_dt_from", std::string(dt_from_window ? "window" : "run"))
-      .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed));
+      .parameter("fluid_variant", o.variant).parameter("seed", std::int64_t(o.seed))
+      .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
   std::printf("sheetflow: u_grain %.4f m/s over the profiles' window, %s (drift %+.3f +- %.3f); water %.4f m/s, %s "
               "(%+.3f +- %.3f); bed concentration %.3f; projected paper-scale 30 s run on this machine: %.1f h at dt = "
               "%.3g ms (%s)\n",
@@ -370,6 +372,9 @@ int main_impl(int argc, char** argv) {
       .at_least(0.0).at_most(1.0);
   examples::add_coupling_flags(cli, o.coupling);
   cli.add("--variant", o.variant, "fluid scheme").one_of({"standard", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
+  cli.add("--wall-velocity", o.wall_velocity,
+          "what the wall particles (side walls, floor) carry into the viscous term (mps::WallVelocity)")
+      .one_of({"zero", "extrapolated"});
   cli.add("--ppe-density", o.ppe_density, "density in the PPE: dt/rho per row (eq. 10) or per pair (mps::PpeDensity)")
       .one_of({"row", "pair"});
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "

@@ -37,6 +37,23 @@ TEST_CASE("film_flow: a viscous film's start-up against the closed form", "[exam
   CHECK(summary_metric(summary, "steady_fraction") == Approx(film.mean_velocity(0.3) / (film.velocity_scale() / 3)));
 }
 
+TEST_CASE("film_flow --wall-velocity extrapolated puts the no-slip plane at the floor's face", "[examples]") {
+  // nu = 1e-3 to 2.5 s, two viscous times: the film is within 1 % of steady and the lattice does not lock
+  // (docs/results/mps.md, "Film flow"); the zero-velocity floor lets it slip (17-20 % fast), the
+  // extrapolated one holds it. Before 1.3 s the extrapolated film runs up to 5 % ahead; its rows then
+  // rearrange (1.3-1.6 s) and it lands on the closed form.
+  const fs::path d = fresh_dir("demps-film-flow-walls");
+  const std::string common = " --dim 2 --nu 1e-3 --slope 2.86 --end-time 2.5 --threads 1";
+  REQUIRE(run_example("film_flow", "--out " + (d / "zero").string() + common, d / "zero.log") == 0);
+  REQUIRE(run_example("film_flow", "--out " + (d / "extrapolated").string() + common + " --wall-velocity extrapolated",
+                      d / "extrapolated.log") == 0);
+  const std::string zero = text_of(d / "zero" / "summary.json"), extrapolated = text_of(d / "extrapolated" / "summary.json");
+  CHECK(summary_metric(extrapolated, "mean_velocity_rel_error") < 0.03);
+  CHECK(summary_metric(extrapolated, "profile_rel_error") < 0.03);
+  CHECK(summary_metric(extrapolated, "profile_rel_error") < summary_metric(zero, "profile_rel_error"));
+  CHECK(text_of(d / "extrapolated" / "summary.json").find("\"wall_velocity\": \"extrapolated\"") != std::string::npos);
+}
+
 TEST_CASE("film_flow refuses a periodic length shorter than two kernel supports", "[examples]") {
   const fs::path d = fresh_dir("demps-film-flow-bad");
   CHECK(run_example("film_flow", "--out " + d.string() + " --length 0.01 --end-time 0.01", d / "bad.log") != 0);

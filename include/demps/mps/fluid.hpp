@@ -340,6 +340,12 @@ public:
       // and 3D dam break when the two passes were fused).
       const T re = kernel_.radius();
       const auto v = view();
+      // the velocities the viscous term reads: u itself, or u with the walls' extrapolated (FluidParams)
+      const VecT* u_viscous = u.data();
+      if (params_.wall_velocity == WallVelocity::extrapolated) {
+        extrapolate_wall_velocity(u, kind);
+        u_viscous = wall_u_.data();
+      }
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -353,12 +359,11 @@ public:
         if (viscous || ecs_row) {
           const VecT ui = u[i];
           v.for_each_neighbor(i, re, [&](std::size_t j, const VecT& d, T r) {
-            const VecT du = u[j] - ui;
             if constexpr (Compensation::active) {
               n_sum += kernel_.w(r);
-              rate_sum += kernel::dw_over_r(kernel_, r) * d.dot(du);
+              rate_sum += kernel::dw_over_r(kernel_, r) * d.dot(u[j] - ui);  // the walls' true velocity
             }
-            if (viscous) lap += laplacian_.coefficient(kernel_, r) * du;
+            if (viscous) lap += laplacian_.coefficient(kernel_, r) * (u_viscous[j] - ui);
           });
         }
         if constexpr (Compensation::active) {
@@ -546,6 +551,30 @@ private:
     return last_dt_;
   }
 
+  /// wall_u_: u on fluid rows; on wall and dummy particles 2 u_wall - u~ = -u~, u~ = sum_f w u_f / sum_f w
+  /// over the fluid particles f within re (Adami et al. 2012, eq. 22; walls at rest), zero without fluid
+  /// around. Dummies carry no neighbour row, so the sums are scattered from the fluid rows: serial, in row
+  /// order (deterministic).
+  void extrapolate_wall_velocity(const std::vector<VecT>& u, const std::vector<std::uint8_t>& kind) {
+    const std::size_t N = u.size();
+    wall_u_.assign(N, VecT::Zero());
+    wall_w_.assign(N, T(0));
+    const T re = kernel_.radius();
+    const auto v = view();
+    for (std::size_t i = 0; i < N; ++i) {
+      if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
+      v.for_each_neighbor(i, re, [&](std::size_t j, const VecT&, T r) {
+        if (kind[j] == std::uint8_t(ParticleKind::Fluid)) return;
+        const T w = kernel_.w(r);
+        wall_u_[j] += w * u[i];
+        wall_w_[j] += w;
+      });
+    }
+    for (std::size_t j = 0; j < N; ++j)
+      if (kind[j] == std::uint8_t(ParticleKind::Fluid)) wall_u_[j] = u[j];
+      else if (wall_w_[j] > T(0)) wall_u_[j] /= -wall_w_[j];
+  }
+
   void resize_scratch(std::size_t N) {
     for (auto* v : {&u_star_, &grad_, &du_}) v->resize(N);
     if constexpr (Stabilization::active) motion_.resize(N);
@@ -608,6 +637,8 @@ private:
   Storage particles_;
   std::vector<VecT> x_built_, u_star_, grad_, du_, motion_;
   std::vector<T> n_k_, rate_k_, rate_star_, source_i_;
+  std::vector<VecT> wall_u_;  // WallVelocity::extrapolated only (empty otherwise)
+  std::vector<T> wall_w_;
   PpeSystem<T> ppe_;
   FreeSurfaceParams<T> surface_{};
   PpeStats<T> last_ppe_{};

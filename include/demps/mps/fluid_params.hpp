@@ -7,10 +7,31 @@
 #include "demps/mps/ppe_solver_concept.hpp"
 
 #include <cmath>
+#include <string>
+#include <string_view>
 
 namespace demps::mps {
 
 enum class PpeFailure { warn, stop };
+
+/// The velocity wall and dummy particles carry into the viscous Laplacian (all walls are at rest).
+///   zero: their own, u = 0. A fluid row next to a wall then sees zero velocity behind the face instead of
+///     the flow's continuation through it: the no-slip plane lies ~0.8 l0 inside the wall, and a film of 10
+///     rows on it flows 20 % too fast (docs/results/mps.md, "Film flow").
+///   extrapolated: 2 u_wall - u~ with u~ the kernel-weighted mean velocity of the fluid around the fixed
+///     particle (Adami, Hu & Adams 2012, J. Comput. Phys. 231, eq. 22, with u_wall = 0): the fluid's profile
+///     is continued antisymmetrically through the wall, which puts the no-slip plane near the face. One
+///     serial pass over the fluid rows per step.
+/// The number-density rate of ECS keeps the walls' true velocity (zero) in both cases.
+enum class WallVelocity { zero, extrapolated };
+
+/// "zero" or "extrapolated" to WallVelocity (set-up only); anything else is refused, naming `what`.
+inline WallVelocity wall_velocity_from_name(std::string_view name, std::string_view what = "wall_velocity") {
+  if (name == "zero") return WallVelocity::zero;
+  if (name == "extrapolated") return WallVelocity::extrapolated;
+  throw InvalidParameter(std::string(what), std::string(name), "zero or extrapolated");
+}
+inline const char* wall_velocity_name(WallVelocity w) { return w == WallVelocity::zero ? "zero" : "extrapolated"; }
 
 template <int D, Scalar T>
 struct FluidParams {
@@ -33,6 +54,7 @@ struct FluidParams {
   PpeDensity ppe_density = PpeDensity::pair;
   PpeSolveParams<T> ppe{};
   PpeFailure on_ppe_failure = PpeFailure::warn;
+  WallVelocity wall_velocity = WallVelocity::zero;  ///< what the walls carry into the viscous term (above)
 
   void validate() const {
     check::positive("l0", l0);
