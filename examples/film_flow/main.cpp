@@ -14,7 +14,9 @@
 // profile_rel_error (RMS over the rows of the row-mean u minus the exact, over the steady surface velocity
 // U/2), surface_velocity_over_exact (the top row), transient_mean_error_max (the largest |<u> - <u>_exact|
 // over U/3 over the whole run), dt_mean (the mean step in the window) and steady_fraction (the exact depth
-// mean at the end over its steady value). Files: mean_velocity.csv (t, u_mean, u_mean_exact, dt) and
+// mean at the end over its steady value). --side-walls (3D) adds no-slip walls at y = 0 and y = width: the
+// reference is then the steady open duct (mps::GravityDuct; compare after several decay times, reported as
+// steady_fraction = 1 - exp(-end / decay time)), and transient_mean_error_max measures against it too. Files: mean_velocity.csv (t, u_mean, u_mean_exact, dt) and
 // profiles.csv (z, u_mean, u_exact, u_steady, samples; time means over the window).
 #include "common/mps_case.hpp"
 
@@ -35,6 +37,7 @@ struct Case {
   double nu = 5e-5, slope_deg = 0.143, courant = 0, g = 9.81;
   double sample_every = 0.01;
   std::string wall_velocity = "zero";
+  bool side_walls = false;  // 3D: walls at y = 0 and y = width; the steady duct (mps::GravityDuct) is the reference
 };
 
 template <class Fluid>
@@ -48,6 +51,10 @@ void run(const Case& c) {
   const double H = double(rows) * double(l0);
   const mps::GravityFilm<double> film(H, c.g * std::sin(theta), c.nu);
   const double U = film.velocity_scale();
+  const double W = double(scene::cells_in(T(c.width), l0)) * double(l0);
+  const mps::GravityDuct<double> duct(H, W, c.g * std::sin(theta), c.nu);
+  // the reference at a particle: the film's start-up, or with side walls the steady duct
+  auto exact = [&](double y, double z, double t) { return c.side_walls ? duct.velocity(y, z) : film.velocity(z, t); };
 
   // dt_max: the Courant step at Courant 0.5 of the steady surface speed U/2, so that in the developed film
   // the Courant number (or the viscous limit) sets the step, not the bound
@@ -66,7 +73,7 @@ void run(const Case& c) {
   size[0] = T(double(scene::cells_in(T(c.length), l0)) * double(l0));
   size[D - 1] = T(H);
   auto tank = examples::open_tank<Fluid>(size, p, T(H));  // the headroom is room for the surface's ripples
-  for (int a = 0; a + 1 < D; ++a) tank.periodic[std::size_t(a)] = true;
+  for (int a = 0; a + 1 < D; ++a) tank.periodic[std::size_t(a)] = !(a == 1 && c.side_walls);
   Fluid fluid(tank.domain(), p);
   scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { fluid.add(x, k); });
   scene::build_fluid_block(tank.lo, size, l0, [&](const V& x) { fluid.add(x, mps::ParticleKind::Fluid); });
@@ -89,7 +96,7 @@ void run(const Case& c) {
     std::size_t n = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
       if (kind[i] != std::uint8_t(mps::ParticleKind::Fluid)) continue;
-      const double z = double(x[i][D - 1]), ui = double(u[i][0]), ue = film.velocity(z, t);
+      const double z = double(x[i][D - 1]), ui = double(u[i][0]), ue = exact(D == 3 ? double(x[i][1]) : 0.0, z, t);
       sum += ui;
       sum_exact += ue;
       ++n;
@@ -144,12 +151,14 @@ void run(const Case& c) {
       .metric("surface_velocity_over_exact", u_rows.back() / exact_rows.back())
       .metric("transient_mean_error_max", transient_max)
       .metric("dt_mean", window_dt / double(window_samples))
-      .metric("steady_fraction", film.mean_velocity(c.f.end_time) / (U / 3))
+      .metric("steady_fraction", c.side_walls ? 1 - std::exp(-c.f.end_time / duct.decay_time())  // the slowest mode's share
+                                              : film.mean_velocity(c.f.end_time) / (U / 3))
       .metric("mean_velocity", window_mean / double(window_samples))
       .metric("mean_velocity_exact", window_exact / double(window_samples));
   s.parameter("depth", H).parameter("length", double(size[0])).parameter("width", D == 3 ? double(size[1]) : 0.0)
       .parameter("nu", c.nu).parameter("slope_deg", c.slope_deg).parameter("reynolds", U / 3 * H / c.nu)
-      .parameter("viscous_time", film.viscous_time())
+      .parameter("viscous_time", film.viscous_time()).parameter("side_walls", c.side_walls)
+      .parameter("reference", std::string(c.side_walls ? "steady duct" : "film start-up"))
       .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
   std::printf("film_flow %s %dD: <u> %.4f m/s, exact %.4f (ratio %.4f), profile error %.4f of U/2, dt %.3e s (%ld steps)\n",
               Fluid::variant().c_str(), D, window_mean / double(window_samples), window_exact / double(window_samples),
@@ -174,6 +183,7 @@ int main(int argc, char** argv) {
     cli.add("--courant", c.courant, "the fluid's Courant number alpha_dt (0: the variant's default)").at_least(0.0).at_most(1.0);
     cli.add("--wall-velocity", c.wall_velocity, "what the floor carries into the viscous term (mps::WallVelocity)")
         .one_of({"zero", "extrapolated"});
+    cli.add("--side-walls", c.side_walls, "3D: no-slip walls at y = 0 and y = width (reference: the steady duct)");
     cli.add("--sample-every", c.sample_every, "simulated time between samples of the velocity [s]").greater_than(0.0);
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;
     const double re = 3.1 * c.f.l0;  // the widest kernel of any variant: a periodic axis must hold two supports
@@ -183,6 +193,7 @@ int main(int argc, char** argv) {
       throw InvalidParameter("--width", fmt::format("{}", c.width), fmt::format(">= 2 re + l0 = {}", 2 * re + c.f.l0));
     if (c.depth < 4 * c.f.l0)
       throw InvalidParameter("--depth", fmt::format("{}", c.depth), fmt::format(">= 4 l0 = {}", 4 * c.f.l0));
+    if (c.side_walls && c.f.dim != 3) throw InvalidParameter("--side-walls", "set", "--dim 3 (the walls bound y)");
     examples::validate(c.f);
     parallel::set_threads(c.f.threads);
     std::filesystem::create_directories(c.f.out);

@@ -54,6 +54,22 @@ TEST_CASE("film_flow --wall-velocity extrapolated puts the no-slip plane at the 
   CHECK(text_of(d / "extrapolated" / "summary.json").find("\"wall_velocity\": \"extrapolated\"") != std::string::npos);
 }
 
+TEST_CASE("film_flow --side-walls: the open duct against its steady series", "[examples]") {
+  // 3D, 8 l0 wide like the sheetflow channel, nu = 1e-3, to 1.5 s (22 decay times: the simulated duct
+  // overshoots to +27 % at 0.45 s and settles after ~1 s). Over 1.1-3 s the zero-velocity walls run 59-66 %
+  // fast, the extrapolated ones 8-13 % (docs/results/mps.md, "Film flow": the duct)
+  const fs::path d = fresh_dir("demps-film-flow-duct");
+  REQUIRE(run_example("film_flow", "--out " + d.string() + " --dim 3 --side-walls --nu 1e-3 --slope 2.86 --end-time 1.5 "
+                                   "--wall-velocity extrapolated --threads 1",
+                      d / "run.log") == 0);
+  const std::string s = text_of(d / "summary.json");
+  CHECK(s.find("\"reference\": \"steady duct\"") != std::string::npos);
+  CHECK(summary_metric(s, "steady_fraction") > 0.999);
+  CHECK(summary_metric(s, "mean_velocity_rel_error") < 0.2);
+  CHECK(run_example("film_flow", "--out " + d.string() + " --dim 2 --side-walls --end-time 0.01", d / "bad.log") != 0);
+  CHECK(text_of(d / "bad.log").find("--side-walls") != std::string::npos);
+}
+
 TEST_CASE("film_flow refuses a periodic length shorter than two kernel supports", "[examples]") {
   const fs::path d = fresh_dir("demps-film-flow-bad");
   CHECK(run_example("film_flow", "--out " + d.string() + " --length 0.01 --end-time 0.01", d / "bad.log") != 0);

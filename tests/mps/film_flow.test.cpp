@@ -66,3 +66,41 @@ TEST_CASE("the film refuses a non-positive depth, gravity or viscosity", "[mps][
   CHECK_THROWS_AS(mps::GravityFilm<double>(H, -1, nu), InvalidParameter);
   CHECK_THROWS_WITH(mps::GravityFilm<double>(H, gs, 0), Catch::Contains("nu"));
 }
+
+TEST_CASE("the duct solves the Poisson equation with no slip on floor and walls", "[mps][film_flow]") {
+  const double W = 0.028;
+  const mps::GravityDuct<double> duct(H, W, gs, nu);
+  const double h = 1e-3 * W;
+  for (double y : {0.2 * W, 0.5 * W, 0.9 * W})
+    for (double z : {0.2 * H, 0.6 * H, 0.9 * H}) {
+      const double u = duct.velocity(y, z);
+      const double lap = (duct.velocity(y + h, z) - 2 * u + duct.velocity(y - h, z)) / (h * h) +
+                         (duct.velocity(y, z + h) - 2 * u + duct.velocity(y, z - h)) / (h * h);
+      INFO("y/W = " << y / W << ", z/H = " << z / H);
+      CHECK(nu * lap == Approx(-gs).epsilon(2e-3));
+    }
+  const double U = gs * W * W / nu;
+  for (double s : {0.1, 0.5, 0.9}) {
+    CHECK(std::abs(duct.velocity(0, s * H)) < 1e-12 * U);
+    CHECK(std::abs(duct.velocity(W, s * H)) < 1e-9 * U);
+    CHECK(std::abs(duct.velocity(s * W, 0)) < 1e-6 * U);  // the series' truncation at the floor
+    const double slope_at_top = (duct.velocity(s * W, H) - duct.velocity(s * W, H - 1e-5 * H)) / (1e-5 * H);
+    CHECK(std::abs(slope_at_top) * H < 1e-4 * U);
+  }
+}
+
+TEST_CASE("the duct's mean is the mean of its profile, and a wide duct's middle is the film", "[mps][film_flow]") {
+  const double W = 0.028;
+  const mps::GravityDuct<double> duct(H, W, gs, nu);
+  const int n = 200;
+  double sum = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) sum += duct.velocity((a + 0.5) / n * W, (b + 0.5) / n * H);
+  CHECK(sum / (n * n) == Approx(duct.mean_velocity()).epsilon(1e-3));
+  const mps::GravityDuct<double> wide(H, 40 * H, gs, nu);
+  const mps::GravityFilm<double> film(H, gs, nu);
+  const double steady = 1e3 * film.viscous_time();
+  for (double s : {0.3, 1.0}) CHECK(wide.velocity(20 * H, s * H) == Approx(film.velocity(s * H, steady)).epsilon(1e-6));
+  CHECK(duct.decay_time() < film.viscous_time() * 4 / (3.14159265 * 3.14159265));  // walls speed the start-up up
+  CHECK_THROWS_WITH(mps::GravityDuct<double>(H, 0, gs, nu), Catch::Contains("width"));
+}

@@ -71,4 +71,65 @@ private:
   T H_, gs_, nu_;
 };
 
+/// The steady film in an open duct: the film above between side walls at y = 0 and y = W (no slip on the
+/// floor and both walls, shear-free surface at z = H). Sine series across the duct, each mode solved in z:
+///   u(y, z) = sum_{m odd} 4 g_s W^2 / (nu m^3 pi^3) sin(k_m y) [1 - cosh(k_m (H - z)) / cosh(k_m H)],
+///   k_m = m pi / W,
+/// which satisfies nu (u_yy + u_zz) = -g_s (the body force 1 = sum_{m odd} 4/(m pi) sin(k_m y)), u = 0 at
+/// y = 0, W and z = 0, u_z = 0 at z = H. Its section mean is
+///   <u> = sum_{m odd} 8 g_s W^2 / (nu m^4 pi^4) [1 - tanh(k_m H) / (k_m H)].
+/// The start-up is not given: compare after several decay_time()s.
+template <Scalar T>
+class GravityDuct {
+public:
+  /// depth H > 0, width W > 0 [m], along-slope gravity g_s > 0 [m/s^2], kinematic viscosity nu > 0 [m^2/s].
+  GravityDuct(T depth, T width, T along_slope_gravity, T nu) : H_(depth), W_(width), gs_(along_slope_gravity), nu_(nu) {
+    check::positive("depth", depth);
+    check::positive("width", width);
+    check::positive("along_slope_gravity", along_slope_gravity);
+    check::positive("nu", nu);
+  }
+
+  /// The e-folding time of the slowest start-up mode, 1 / (nu ((pi/W)^2 + (pi/(2H))^2)).
+  T decay_time() const noexcept {
+    const T a = std::numbers::pi_v<T> / W_, b = std::numbers::pi_v<T> / (T(2) * H_);
+    return T(1) / (nu_ * (a * a + b * b));
+  }
+
+  /// Steady u(y, z), y clamped to [0, W] and z to [0, H].
+  T velocity(T y, T z) const noexcept {
+    y = std::clamp(y, T(0), W_);
+    z = std::clamp(z, T(0), H_);
+    T sum = 0;
+    for_modes([&](T m, T k) {
+      // cosh(a) / cosh(b) for 0 <= a <= b, without overflow: e^(a - b) (1 + e^-2a) / (1 + e^-2b)
+      const T a = k * (H_ - z), b = k * H_;
+      const T shape = T(1) - std::exp(a - b) * (T(1) + std::exp(-T(2) * a)) / (T(1) + std::exp(-T(2) * b));
+      sum += std::sin(k * y) * shape / (m * m * m);
+    });
+    return scale() * T(4) * sum;
+  }
+
+  /// Steady section mean <u>.
+  T mean_velocity() const noexcept {
+    T sum = 0;
+    for_modes([&](T m, T k) { sum += (T(1) - std::tanh(k * H_) / (k * H_)) / (m * m * m * m); });
+    return scale() * T(8) / std::numbers::pi_v<T> * sum;
+  }
+
+private:
+  T scale() const noexcept {  // g_s W^2 / (nu pi^3)
+    const T pi = std::numbers::pi_v<T>;
+    return gs_ * W_ * W_ / (nu_ * pi * pi * pi);
+  }
+  // odd m up to 2001: the profile's terms fall as 1/m^3, so the tail is below 1e-6 of the first term
+  // (tests/mps/film_flow.test.cpp checks the series against the equation it solves)
+  template <class Visit>
+  void for_modes(Visit&& visit) const {
+    for (int m = 1; m <= 2001; m += 2) visit(T(m), T(m) * std::numbers::pi_v<T> / W_);
+  }
+
+  T H_, W_, gs_, nu_;
+};
+
 }  // namespace demps::mps
