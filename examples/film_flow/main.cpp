@@ -1,7 +1,7 @@
 // A laminar film starting from rest on an incline: the fluid solver against a closed form (mps/film_flow.hpp).
 // A layer of depth H on a floor of wall particles, periodic along the slope (x) and, in 3D, across it (y),
 // free surface on top, gravity tilted by the slope: g (sin theta, [0,] -cos theta). Everything the sheetflow's
-// liquid uses except the grains and the side walls: viscosity, a no-slip floor, the free surface, periodic
+// liquid uses except the grains (and, unless --side-walls, the side walls): viscosity, a no-slip floor, the free surface, periodic
 // axes, tilted gravity; and the time step the Courant number sets, so a step study isolates the fluid.
 //   film_flow --out out/film_flow [--dim 2|3] [--l0 0.0035] [--depth 0.035] [--nu 5e-5] [--slope 0.143]
 //             [--courant 0.2] [--variant enhanced] [--wall-velocity zero|extrapolated]
@@ -12,12 +12,12 @@
 // Metrics (summary.json), over the last quarter of the run, against the closed form at the same times:
 // mean_velocity_over_exact (the fluid's mean u over the exact depth mean), mean_velocity_rel_error,
 // profile_rel_error (RMS over the rows of the row-mean u minus the exact, over the steady surface velocity
-// U/2), surface_velocity_over_exact (the top row), transient_mean_error_max (the largest |<u> - <u>_exact|
-// over U/3 over the whole run), dt_mean (the mean step in the window) and steady_fraction (the exact depth
+// U/2, or with side walls the duct's top speed), surface_velocity_over_exact (the top row),
+// transient_mean_error_max (the largest |<u> - <u>_exact| over the steady mean over the whole run), dt_mean (the mean step in the window) and steady_fraction (the exact depth
 // mean at the end over its steady value). --side-walls (3D) adds no-slip walls at y = 0 and y = width: the
 // reference is then the steady open duct (mps::GravityDuct; compare after several decay times, reported as
-// steady_fraction = 1 - exp(-end / decay time)), and transient_mean_error_max measures against it too. Files: mean_velocity.csv (t, u_mean, u_mean_exact, dt) and
-// profiles.csv (z, u_mean, u_exact, u_steady, samples; time means over the window).
+// steady_fraction = 1 - exp(-end / decay time)), and transient_mean_error_max measures against it too.
+// Files: mean_velocity.csv (t, u_mean, u_mean_exact, dt) and profiles.csv (z, u_mean, u_exact, u_steady, samples; time means over the window).
 #include "common/mps_case.hpp"
 
 #include <demps/io/csv_writer.hpp>
@@ -55,12 +55,15 @@ void run(const Case& c) {
   const mps::GravityDuct<double> duct(H, W, c.g * std::sin(theta), c.nu);
   // the reference at a particle: the film's start-up, or with side walls the steady duct
   auto exact = [&](double y, double z, double t) { return c.side_walls ? duct.velocity(y, z) : film.velocity(z, t); };
+  // the reference's steady top speed and mean: the scales of the errors and of the default step bound
+  const double u_top = c.side_walls ? duct.velocity(W / 2, H) : U / 2;
+  const double u_mean_steady = c.side_walls ? duct.mean_velocity() : U / 3;
 
-  // dt_max: the Courant step at Courant 0.5 of the steady surface speed U/2, so that in the developed film
-  // the Courant number (or the viscous limit) sets the step, not the bound
+  // dt_max: the Courant step at Courant 0.5 of the steady top speed, so that in the developed film the
+  // Courant number (or the viscous limit) sets the step, not the bound
   examples::MpsFlags f = c.f;
-  if (f.dt_max == 0) f.dt_max = 0.5 * double(l0) / (U / 2);
-  auto p = examples::gravity_case_params<Fluid>(f, c.g, U / 2);
+  if (f.dt_max == 0) f.dt_max = 0.5 * double(l0) / u_top;
+  auto p = examples::gravity_case_params<Fluid>(f, c.g, u_top);
   p.gravity.setZero();
   p.gravity[0] = T(c.g * std::sin(theta));
   p.gravity[D - 1] = T(-c.g * std::cos(theta));
@@ -112,7 +115,7 @@ void run(const Case& c) {
     mean_series.push_back(mean);
     exact_series.push_back(mean_exact);
     dt_series.push_back(double(fl.last_dt()));
-    transient_max = std::max(transient_max, std::abs(mean - mean_exact) / (U / 3));
+    transient_max = std::max(transient_max, std::abs(mean - mean_exact) / u_mean_steady);
     if (in_window) {
       window_mean += mean;
       window_exact += mean_exact;
@@ -147,7 +150,7 @@ void run(const Case& c) {
   auto s = examples::mps_summary("film_flow", fluid, f, wall, output_seconds);
   s.metric("mean_velocity_over_exact", ratio)
       .metric("mean_velocity_rel_error", std::abs(ratio - 1))
-      .metric("profile_rel_error", std::sqrt(profile_sq / double(rows)) / (U / 2))
+      .metric("profile_rel_error", std::sqrt(profile_sq / double(rows)) / u_top)
       .metric("surface_velocity_over_exact", u_rows.back() / exact_rows.back())
       .metric("transient_mean_error_max", transient_max)
       .metric("dt_mean", window_dt / double(window_samples))
@@ -156,13 +159,13 @@ void run(const Case& c) {
       .metric("mean_velocity", window_mean / double(window_samples))
       .metric("mean_velocity_exact", window_exact / double(window_samples));
   s.parameter("depth", H).parameter("length", double(size[0])).parameter("width", D == 3 ? double(size[1]) : 0.0)
-      .parameter("nu", c.nu).parameter("slope_deg", c.slope_deg).parameter("reynolds", U / 3 * H / c.nu)
+      .parameter("nu", c.nu).parameter("slope_deg", c.slope_deg).parameter("reynolds", u_mean_steady * H / c.nu)
       .parameter("viscous_time", film.viscous_time()).parameter("side_walls", c.side_walls)
       .parameter("reference", std::string(c.side_walls ? "steady duct" : "film start-up"))
       .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
-  std::printf("film_flow %s %dD: <u> %.4f m/s, exact %.4f (ratio %.4f), profile error %.4f of U/2, dt %.3e s (%ld steps)\n",
+  std::printf("film_flow %s %dD: <u> %.4f m/s, exact %.4f (ratio %.4f), profile error %.4f of the top speed, dt %.3e s (%ld steps)\n",
               Fluid::variant().c_str(), D, window_mean / double(window_samples), window_exact / double(window_samples),
-              ratio, std::sqrt(profile_sq / double(rows)) / (U / 2), window_dt / double(window_samples), fluid.steps());
+              ratio, std::sqrt(profile_sq / double(rows)) / u_top, window_dt / double(window_samples), fluid.steps());
   io::finish_run(s, c.f.out);
 }
 }  // namespace
