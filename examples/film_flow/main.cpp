@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
     examples::add_mps_flags(cli, c.f);
     cli.add("--depth", c.depth, "film depth H [m] (rounded to whole rows of l0)").greater_than(0.0).at_most(10.0);
     cli.add("--length", c.length, "periodic length along the slope [m]").greater_than(0.0).at_most(100.0);
-    cli.add("--width", c.width, "periodic width across the slope [m] (3D)").greater_than(0.0).at_most(100.0);
+    cli.add("--width", c.width, "width across the slope [m] (3D; periodic unless --side-walls)").greater_than(0.0).at_most(100.0);
     cli.add("--nu", c.nu, "kinematic viscosity [m^2/s]").greater_than(0.0).at_most(10.0);
     cli.add("--slope", c.slope_deg, "slope of the floor [deg]").greater_than(0.0).less_than(90.0);
     cli.add("--courant", c.courant, "the fluid's Courant number alpha_dt (0: the variant's default)").at_least(0.0).at_most(1.0);
