@@ -35,6 +35,7 @@ struct MpsFlags {
   double dt_max = 0;  // 0: the example's default
   double surface_beta = 0, surface_gamma = 0;  // 0: from the lattice
   double source_relaxation = 1;  // omega of the standard source (standard, standard-cm only)
+  std::string wall_velocity = mps::wall_velocity_name(mps::FluidParams<2, double>{}.wall_velocity);  // the library's default
   bool quiet = false;
   CheckpointFlags checkpoint;
 };
@@ -56,6 +57,9 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--source-relaxation", f.source_relaxation,
           "omega of the standard source -omega (n* - n0)/(n0 dt); standard, standard-cm only (the most used open MPS code: 0.2)")
       .greater_than(0.0).at_most(1.0);
+  cli.add("--wall-velocity", f.wall_velocity,
+          "what wall and dummy particles carry into the viscous term: zero, or extrapolated -u~ (mps::WallVelocity)")
+      .one_of({"zero", "extrapolated"});
   cli.add("--quiet", f.quiet, "no progress line");
   add_checkpoint_flags(cli, f.checkpoint);
 }
@@ -95,6 +99,7 @@ typename Fluid::Params gravity_case_params(const MpsFlags& f, double g, double s
   p.surface.beta = T(f.surface_beta);
   p.surface.gamma = T(f.surface_gamma);
   p.source_relaxation = T(f.source_relaxation);
+  p.wall_velocity = mps::wall_velocity_from_name(f.wall_velocity, "--wall-velocity");
   validate_as_flags<Fluid>(p, {{"source_relaxation", "--source-relaxation"}});  // the fluid's own refusal, by flag
   return p;
 }
@@ -185,7 +190,8 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
       .parameter("ppe_solver", std::string(Fluid::ppe_solver_name))
-      .parameter("source_relaxation", double(fluid.params().source_relaxation));
+      .parameter("source_relaxation", double(fluid.params().source_relaxation))
+      .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
   return s;
 }
 

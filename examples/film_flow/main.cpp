@@ -36,7 +36,6 @@ struct Case {
   double depth = 0.035, length = 0.07, width = 0.028;  // width: 3D only
   double nu = 5e-5, slope_deg = 0.143, courant = 0, g = 9.81;
   double sample_every = 0.01;
-  std::string wall_velocity = "zero";
   bool side_walls = false;  // 3D: walls at y = 0 and y = width; the steady duct (mps::GravityDuct) is the reference
 };
 
@@ -69,7 +68,6 @@ void run(const Case& c) {
   p.gravity[D - 1] = T(-c.g * std::cos(theta));
   p.viscosity = T(c.nu) * p.density;
   p.courant = T(c.courant);
-  p.wall_velocity = mps::wall_velocity_from_name(c.wall_velocity, "--wall-velocity");
   examples::validate_as_flags<Fluid>(p, {{"courant", "--courant"}});
 
   V size = V::Constant(T(double(scene::cells_in(T(c.width), l0)) * double(l0)));
@@ -161,8 +159,7 @@ void run(const Case& c) {
   s.parameter("depth", H).parameter("length", double(size[0])).parameter("width", D == 3 ? double(size[1]) : 0.0)
       .parameter("nu", c.nu).parameter("slope_deg", c.slope_deg).parameter("reynolds", u_mean_steady * H / c.nu)
       .parameter("viscous_time", film.viscous_time()).parameter("side_walls", c.side_walls)
-      .parameter("reference", std::string(c.side_walls ? "steady duct" : "film start-up"))
-      .parameter("wall_velocity", std::string(mps::wall_velocity_name(fluid.params().wall_velocity)));
+      .parameter("reference", std::string(c.side_walls ? "steady duct" : "film start-up"));
   std::printf("film_flow %s %dD: <u> %.4f m/s, exact %.4f (ratio %.4f), profile error %.4f of the top speed, dt %.3e s (%ld steps)\n",
               Fluid::variant().c_str(), D, window_mean / double(window_samples), window_exact / double(window_samples),
               ratio, std::sqrt(profile_sq / double(rows)) / u_top, window_dt / double(window_samples), fluid.steps());
@@ -184,8 +181,6 @@ int main(int argc, char** argv) {
     cli.add("--nu", c.nu, "kinematic viscosity [m^2/s]").greater_than(0.0).at_most(10.0);
     cli.add("--slope", c.slope_deg, "slope of the floor [deg]").greater_than(0.0).less_than(90.0);
     cli.add("--courant", c.courant, "the fluid's Courant number alpha_dt (0: the variant's default)").at_least(0.0).at_most(1.0);
-    cli.add("--wall-velocity", c.wall_velocity, "what the floor carries into the viscous term (mps::WallVelocity)")
-        .one_of({"zero", "extrapolated"});
     cli.add("--side-walls", c.side_walls, "3D: no-slip walls at y = 0 and y = width (reference: the steady duct)");
     cli.add("--sample-every", c.sample_every, "simulated time between samples of the velocity [s]").greater_than(0.0);
     if (cli.parse(ac, av) == io::ParseResult::help) return 0;

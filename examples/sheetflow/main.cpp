@@ -25,7 +25,8 @@ using sheetflow::V;
 
 namespace {
 struct Options {
-  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", ppe_density = "pair", wall_velocity = "zero";
+  std::string out = "out/sheetflow", variant = "enhanced", ppe = "auto", ppe_density = "pair";
+  std::string wall_velocity = mps::wall_velocity_name(mps::FluidParams<3, double>{}.wall_velocity);  // the library's default
   examples::CouplingFlags coupling;
   double slope = 5, d = 0.0035, s = 1.54, l0 = 0.0035;
   double length_d = 12, width_d = 8, bed_d = 10, water_d = 6;

@@ -31,8 +31,9 @@ struct CoupledTank {
     s.headroom = T(0.5) * water;
     return s;
   }
-  static typename Fluid::Params fluid_params(T l0) {
+  static typename Fluid::Params fluid_params(T l0, mps::WallVelocity walls = typename Fluid::Params{}.wall_velocity) {
     typename Fluid::Params p;
+    p.wall_velocity = walls;
     p.l0 = l0;
     p.re_over_l0 = T(3.1);
     p.gravity = -g * V::Unit(D - 1);
@@ -53,9 +54,11 @@ struct CoupledTank {
   }
 
   /// water fills [0, width]^(D-1) x [0, water]; the tank walls rise to 1.5 x water (headroom above).
-  CoupledTank(T l0_, T width_, T water_, T stiffness = T(1e3))
+  /// walls: what they carry into the viscous term (the library's default unless given).
+  CoupledTank(T l0_, T width_, T water_, T stiffness = T(1e3),
+              mps::WallVelocity walls = typename Fluid::Params{}.wall_velocity)
       : l0(l0_), width(width_), water(water_), tank(spec(width_, water_, l0_)),
-        solver(tank.domain(), fluid_params(l0_), grain_params(), law_params(stiffness)) {
+        solver(tank.domain(), fluid_params(l0_, walls), grain_params(), law_params(stiffness)) {
     scene::build_tank_walls(tank, [&](const V& x, mps::ParticleKind k) { solver.fluid().add(x, k); });
     V top = tank.hi;
     top[D - 1] = water;

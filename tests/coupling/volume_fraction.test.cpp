@@ -1,6 +1,7 @@
 // The volume-fraction coupling on water at rest: the projected mixture (eqs. 3-5), a neutrally buoyant
 // grain that stays put, and a grain resting on the floor that feels Archimedes' buoyancy and nothing else.
 #include "coupled_tank.hpp"
+#include "resting_grains.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -105,51 +106,22 @@ TEST_CASE("a grain resting on the floor feels only the buoyancy", "[coupling][vo
 
 TEST_CASE("3D: grains resting on the floor and on each other in still water feel only the buoyancy",
           "[coupling][volume_fraction][slow]") {
-  // The paper's sizes (d = l0 = 3.5 mm, s = 1.54) and fluid (enhanced): a 4 x 4 layer on the floor, off the
-  // tank's centre lines, and a 3 x 3 layer in its hollows, resting on the grains below. Each grain's fluid
-  // force, averaged over the last two thirds of 1 s, must be Archimedes' buoyancy alone. Measured
-  // 2026-12-13: vertical 0.996-1.002 x buoyancy, horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
+  // The scene: tests/coupling/resting_grains.hpp. Each grain's fluid force, averaged over the last two thirds
+  // of 1 s, must be Archimedes' buoyancy alone. Measured 2026-12-13: vertical 0.996-1.002 x buoyancy,
+  // horizontal at most 0.006 (0.010 when averaged over 0.2-0.6 s).
   // Both pressure shares (coupling::PressureShare): in still water they must agree. Measured 2026-12-13 (session
   // 8): mixture 0.996-1.003 vertical, 0.006 horizontal; pore 0.988-1.020 and 0.019 (likely because its F_s multiplies the
   // fluid particles' velocity noise by rho / (1 - phi)). pore_water (session 10): as mixture, its fluid solves with rho_l.
-  using Tank = test::CoupledTank<3, coupling::VolumeFraction, dem::LockedRotation, dem::FluidForcing,
-                                 mps::EnhancedFluid<3, double>>;
-  const auto share = GENERATE(coupling::PressureShare::mixture, coupling::PressureShare::pore,
-                              coupling::PressureShare::pore_water);
-  INFO("pressure share " << int(share) << " (0 mixture, 1 pore, 2 pore_water)");
-  const double l0 = 0.0035, w = 10 * l0, r = l0 / 2, d = 2 * r, s = 1.54;
-  Tank c(l0, w, w);
-  coupling::VolumeFractionParams<double> vp;
-  vp.pressure_share = share;
-  c.solver.scheme() = Tank::Solver::scheme_type(vp);
-  int grains = 0;
-  for (int layer = 0; layer < 2; ++layer)
-    for (int a = 0; a < 4 - layer; ++a)
-      for (int b = 0; b < 4 - layer; ++b) {
-        const double gap = 1.0005 * d, off = 0.5 * layer * d;
-        c.solver.grains().add(Vec<3, double>(0.3 * w + off + a * gap, 0.3 * w + off + b * gap,
-                                             0.999 * r + layer * std::sqrt(0.5) * gap),
-                              r, s * 1000);
-        ++grains;
-      }
-  const double buoyancy = 1000 * 9.81 * 4.0 / 3.0 * 3.14159265358979 * r * r * r;
-  std::vector<Vec<3, double>> mean(std::size_t(grains), Vec<3, double>::Zero());
-  int n = 0;
-  c.solver.run_until(1.0, [&](const auto& sv) {
-    if (sv.time() < 1.0 / 3) return;  // after the water's start-up sinking (docs/results/sheetflow.md)
-    const auto& gs = sv.grains().storage();
-    const auto& f = gs.template get<dem::field::ExternalForce>();
-    const auto& id = gs.template get<demps::field::Id>();
-    for (std::size_t i = 0; i < f.size(); ++i) mean[std::size_t(id[i])] += f[i];
-    ++n;
-  });
-  for (int g = 0; g < grains; ++g) {
-    const Vec<3, double> m = mean[std::size_t(g)] / n;
-    INFO("grain " << g << " (layer " << (g < 16 ? 0 : 1) << "): mean fluid force / buoyancy (" << m[0] / buoyancy
-                  << ", " << m[1] / buoyancy << ", " << m[2] / buoyancy << ")");
-    CHECK(m[2] == Approx(buoyancy).epsilon(0.03));
-    CHECK(std::hypot(m[0], m[1]) < 0.02 * buoyancy);
-  }
+  // Session 16, largest horizontal / largest |vertical - 1| with the walls' velocity zero | extrapolated (the
+  // default since then): mixture 0.0051 / 0.0038 | 0.0054 / 0.0037, pore 0.0116 / 0.0076 | 0.0223 / 0.0093,
+  // pore_water 0.0042 / 0.0032 | 0.0059 / 0.0036. Pore with extrapolated walls fails the 2 % here; that
+  // combination is tests/validation/resting_grains.test.cpp (failing), pore is checked here with zero walls.
+  const auto [share, walls] = GENERATE(table<coupling::PressureShare, mps::WallVelocity>(
+      {{coupling::PressureShare::mixture, mps::WallVelocity::extrapolated},
+       {coupling::PressureShare::pore, mps::WallVelocity::zero},
+       {coupling::PressureShare::pore_water, mps::WallVelocity::extrapolated}}));
+  INFO("pressure share " << int(share) << " (0 mixture, 1 pore, 2 pore_water), walls " << mps::wall_velocity_name(walls));
+  test::check_only_buoyancy(test::resting_grain_forces_over_buoyancy(share, walls));
 }
 
 TEST_CASE("the drag exchange conserves momentum and relaxes the relative velocity", "[coupling][volume_fraction]") {

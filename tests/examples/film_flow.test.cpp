@@ -1,7 +1,8 @@
 // examples/film_flow end to end, on a short start-up of a viscous film (nu = 1e-3, 0.3 s of the 1.2 s
 // viscous time): the files and metrics are there, the reference the example writes is the closed form, and
-// the simulated film accelerates like it (within a quarter: the floor's slip puts today's film 11-15 % ahead,
-// docs/results/mps.md "Film flow"). Bad geometry is refused up front, naming the flag.
+// the simulated film accelerates like it (within a quarter: with the default extrapolated walls the start-up
+// runs up to 5 % ahead, with zero walls 11-15 %; docs/results/mps.md "Film flow"). Bad geometry is refused up
+// front, naming the flag.
 #include "example_support.hpp"
 
 #include <demps/mps/film_flow.hpp>
@@ -44,7 +45,7 @@ TEST_CASE("film_flow --wall-velocity extrapolated puts the no-slip plane at the 
   // rearrange (1.3-1.6 s) and it lands on the closed form.
   const fs::path d = fresh_dir("demps-film-flow-walls");
   const std::string common = " --dim 2 --nu 1e-3 --slope 2.86 --end-time 2.5 --threads 1";
-  REQUIRE(run_example("film_flow", "--out " + (d / "zero").string() + common, d / "zero.log") == 0);
+  REQUIRE(run_example("film_flow", "--out " + (d / "zero").string() + common + " --wall-velocity zero", d / "zero.log") == 0);
   REQUIRE(run_example("film_flow", "--out " + (d / "extrapolated").string() + common + " --wall-velocity extrapolated",
                       d / "extrapolated.log") == 0);
   const std::string zero = text_of(d / "zero" / "summary.json"), extrapolated = text_of(d / "extrapolated" / "summary.json");

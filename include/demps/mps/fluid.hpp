@@ -553,23 +553,41 @@ private:
 
   /// wall_u_: u on fluid rows; on wall and dummy particles 2 u_wall - u~ = -u~, u~ = sum_f w u_f / sum_f w
   /// over the fluid particles f within re (Adami et al. 2012, eq. 22; walls at rest), zero without fluid
-  /// around. Dummies carry no neighbour row, so the sums are scattered from the fluid rows: serial, in row
-  /// order (deterministic).
+  /// around. Dummies carry no neighbour row, so the sums are scattered from the fluid rows. The rows are
+  /// read in parallel, each thread over its contiguous block, listing its (wall, w, w u_f) terms; the lists
+  /// are added in thread order, which is the serial row order: the same sums for any thread count.
   void extrapolate_wall_velocity(const std::vector<VecT>& u, const std::vector<std::uint8_t>& kind) {
     const std::size_t N = u.size();
     wall_u_.assign(N, VecT::Zero());
     wall_w_.assign(N, T(0));
     const T re = kernel_.radius();
     const auto v = view();
-    for (std::size_t i = 0; i < N; ++i) {
-      if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
-      v.for_each_neighbor(i, re, [&](std::size_t j, const VecT&, T r) {
-        if (kind[j] == std::uint8_t(ParticleKind::Fluid)) return;
-        const T w = kernel_.w(r);
-        wall_u_[j] += w * u[i];
-        wall_w_[j] += w;
-      });
+    wall_terms_.resize(std::size_t(parallel::max_threads()));
+    int teams = 1;
+#if defined(_OPENMP)
+#pragma omp parallel
+#endif
+    {
+      const int t = parallel::thread_id(), nt = parallel::team_size();
+#if defined(_OPENMP)
+#pragma omp single
+#endif
+      teams = nt;
+      auto& terms = wall_terms_[std::size_t(t)];
+      terms.clear();
+      const auto block = parallel::block_of(static_cast<long long>(N), t, nt);
+      for (auto i = std::size_t(block.begin); i < std::size_t(block.end); ++i) {
+        if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
+        v.for_each_neighbor(i, re, [&](std::size_t j, const VecT&, T r) {
+          if (kind[j] != std::uint8_t(ParticleKind::Fluid)) terms.push_back({j, kernel_.w(r), u[i]});
+        });
+      }
     }
+    for (int t = 0; t < teams; ++t)
+      for (const auto& term : wall_terms_[std::size_t(t)]) {
+        wall_u_[term.wall] += term.w * term.u;
+        wall_w_[term.wall] += term.w;
+      }
     for (std::size_t j = 0; j < N; ++j)
       if (kind[j] == std::uint8_t(ParticleKind::Fluid)) wall_u_[j] = u[j];
       else if (wall_w_[j] > T(0)) wall_u_[j] /= -wall_w_[j];
@@ -639,6 +657,12 @@ private:
   std::vector<T> n_k_, rate_k_, rate_star_, source_i_;
   std::vector<VecT> wall_u_;  // WallVelocity::extrapolated only (empty otherwise)
   std::vector<T> wall_w_;
+  struct WallTerm {
+    std::size_t wall;
+    T w;
+    VecT u;
+  };
+  std::vector<std::vector<WallTerm>> wall_terms_;  // per thread (extrapolate_wall_velocity)
   PpeSystem<T> ppe_;
   FreeSurfaceParams<T> surface_{};
   PpeStats<T> last_ppe_{};

@@ -15,13 +15,15 @@ namespace demps::mps {
 enum class PpeFailure { warn, stop };
 
 /// The velocity wall and dummy particles carry into the viscous Laplacian (all walls are at rest).
-///   zero: their own, u = 0. A fluid row next to a wall then sees zero velocity behind the face instead of
-///     the flow's continuation through it: the no-slip plane lies ~0.8 l0 inside the wall, and a film of 10
-///     rows on it flows 20 % too fast (docs/results/mps.md, "Film flow").
-///   extrapolated: 2 u_wall - u~ with u~ the kernel-weighted mean velocity of the fluid around the fixed
-///     particle (Adami, Hu & Adams 2012, J. Comput. Phys. 231, eq. 22, with u_wall = 0): the fluid's profile
-///     is continued antisymmetrically through the wall, which puts the no-slip plane near the face. One
-///     serial pass over the fluid rows per step.
+///   zero: their own, u = 0 (classical MPS; the paper does not say). A fluid row next to a wall then sees
+///     zero velocity behind the face instead of the flow's continuation through it: the no-slip plane lies
+///     ~0.8 l0 inside the wall; a film of 10 rows flows 20 % too fast, a duct 8 l0 wide 63 %
+///     (docs/results/mps.md, "Film flow").
+///   extrapolated (the default since session 16): 2 u_wall - u~ with u~ the kernel-weighted mean velocity of
+///     the fluid around the fixed particle (Adami, Hu & Adams 2012, J. Comput. Phys. 231, eq. 22, with
+///     u_wall = 0): the fluid's profile is continued antisymmetrically through the wall, which puts the
+///     no-slip plane near the face (film 0.1 %, duct 11 %). One more pass over the fluid rows per step
+///     (parallel; +2.6 % of the paper-scale sheetflow's step on two threads).
 /// The number-density rate of ECS keeps the walls' true velocity (zero) in both cases.
 enum class WallVelocity { zero, extrapolated };
 
@@ -54,7 +56,7 @@ struct FluidParams {
   PpeDensity ppe_density = PpeDensity::pair;
   PpeSolveParams<T> ppe{};
   PpeFailure on_ppe_failure = PpeFailure::warn;
-  WallVelocity wall_velocity = WallVelocity::zero;  ///< what the walls carry into the viscous term (above)
+  WallVelocity wall_velocity = WallVelocity::extrapolated;  ///< what the walls carry into the viscous term (above)
 
   void validate() const {
     check::positive("l0", l0);
