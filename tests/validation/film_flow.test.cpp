@@ -2,7 +2,9 @@
 // form (mps/film_flow.hpp) at the default viscosity nu = 5e-5, where the viscous stress is a few pascal.
 // Both cases fail today (docs/results/mps.md, "Film flow"): the minimum-pressure term of the gradient
 // (p^_i, GCmin) holds the particle lattice against shear stresses below ~2 Pa, so the film slides over the
-// floor as a block at 0.38-0.47 of the exact depth mean, and the block's speed falls with the step.
+// floor as a block at 0.38-0.47 of the exact depth mean (zero walls; 0.24 with the extrapolated walls, the
+// default), and the block's speed falls with the step: 0.0799 / 0.0721 m/s at dt_max 1.4 / 0.7 ms with zero
+// walls, 0.0743 / 0.0645 with the default.
 #include "../examples/example_support.hpp"
 
 #include <string>
