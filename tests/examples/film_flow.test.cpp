@@ -4,6 +4,7 @@
 // runs up to 5 % ahead, with zero walls 11-15 %; docs/results/mps.md "Film flow"). Bad geometry is refused up
 // front, naming the flag.
 #include "example_support.hpp"
+#include "../io/io_test_support.hpp"
 
 #include <demps/mps/film_flow.hpp>
 
@@ -53,6 +54,16 @@ TEST_CASE("film_flow --wall-velocity extrapolated puts the no-slip plane at the 
   CHECK(summary_metric(extrapolated, "profile_rel_error") < 0.03);
   CHECK(summary_metric(extrapolated, "profile_rel_error") < summary_metric(zero, "profile_rel_error"));
   CHECK(text_of(d / "extrapolated" / "summary.json").find("\"wall_velocity\": \"extrapolated\"") != std::string::npos);
+  // the plot script reads both runs and prints the ratio each summary holds
+  const auto plot = demps_test::run_python_status(demps_test::project_script("plot_film_flow.py"),
+                                                  {(d / "zero").string(), (d / "extrapolated").string(), "--labels",
+                                                   "zero", "extrapolated", "--out", (d / "film.png").string()});
+  REQUIRE(plot.status == 0);
+  CHECK(fs::file_size(d / "film.png") > 10000);
+  CHECK(plot.output.find("extrapolated: ") != std::string::npos);
+  CHECK(demps_test::run_python_status(demps_test::project_script("plot_film_flow.py"),
+                                      {(d / "zero").string(), "--labels", "a", "b", "--out", (d / "x.png").string()})
+            .status != 0);
 }
 
 TEST_CASE("film_flow --side-walls: the open duct against its steady series", "[examples]") {
