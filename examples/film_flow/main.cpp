@@ -70,7 +70,7 @@ void run(const Case& c) {
   p.courant = T(c.courant);
   examples::validate_as_flags<Fluid>(p, {{"courant", "--courant"}});
 
-  V size = V::Constant(T(double(scene::cells_in(T(c.width), l0)) * double(l0)));
+  V size = V::Constant(T(W));
   size[0] = T(double(scene::cells_in(T(c.length), l0)) * double(l0));
   size[D - 1] = T(H);
   auto tank = examples::open_tank<Fluid>(size, p, T(H));  // the headroom is room for the surface's ripples

@@ -59,11 +59,11 @@ private:
   template <class Visit>
   static void for_modes(T tau, Visit&& visit) {
     constexpr int max_modes = 100000;
+    const T lead = T(8) / (std::numbers::pi_v<T> * std::numbers::pi_v<T> * std::numbers::pi_v<T>);  // n = 1 weight
     for (int n = 1; n <= max_modes; ++n) {
       const T lambda = T(2 * n - 1) * std::numbers::pi_v<T> / T(2);
       const T decay = std::exp(-lambda * lambda * tau);
       visit(lambda, decay);
-      const T lead = T(8) / (std::numbers::pi_v<T> * std::numbers::pi_v<T> * std::numbers::pi_v<T>);  // n = 1 weight
       if (T(2) / (lambda * lambda * lambda) * decay < T(1e-14) * lead) break;
     }
   }
