@@ -32,6 +32,7 @@
 #include "demps/mps/particle_kind.hpp"
 #include "demps/mps/ppe_assembly.hpp"
 #include "demps/mps/ppe_solver_concept.hpp"
+#include "demps/mps/projection_stats.hpp"
 #include "demps/mps/source.hpp"
 #include "demps/mps/stabilization.hpp"
 #include "demps/mps/time_step.hpp"
@@ -150,6 +151,9 @@ public:
   const FluidTimings& timings() const noexcept { return timings_; }
   const PpeRunStats& ppe_stats() const noexcept { return ppe_run_; }
   const PpeStats<T>& last_ppe() const noexcept { return last_ppe_; }
+  /// The projection's source and velocity corrections over the steps since construction or the last
+  /// load_state (projection_stats.hpp; not saved in checkpoints).
+  const ProjectionStats& projection_stats() const noexcept { return projection_; }
   /// The velocities the last step's viscous term read, indexed like particles(): the fluid's own, and -u~
   /// on wall and dummy particles (WallVelocity::extrapolated; empty with zero walls). For output and tests.
   const std::vector<VecT>& viscous_velocities() const noexcept { return wall_u_; }
@@ -256,6 +260,7 @@ public:
     last_dt_ = last_dt;
     last_limit_ = StepLimit(limit);
     ppe_run_ = run;
+    projection_ = ProjectionStats{};
     remaining_ = T(0);
     initialized_ = false;
     if (initialized) {
@@ -393,6 +398,8 @@ public:
       ScopedTimer t(timings_.neighbor);
       if (needs_rebuild()) build_only();
     }
+    double source_square = 0;  // for projection_stats()
+    long source_rows = 0;
     {
       ScopedTimer t(timings_.ppe_assembly);
       const auto v = view();
@@ -412,6 +419,11 @@ public:
         if constexpr (Compensation::active) s -= compensation_.term(CompensationInputs<T>{n_k_[i], rate_k_[i]}, dt);
         source_i_[i] = s;
       }
+      for (std::size_t i = 0; i < N; ++i)  // serial: the same sum on any thread count
+        if (kind[i] == std::uint8_t(ParticleKind::Fluid) && !surface[i]) {
+          source_square += double(source_i_[i]) * double(source_i_[i]);
+          ++source_rows;
+        }
       assemble_ppe(kernel_, laplacian_, v, std::span<const std::uint8_t>(surface), std::span<const T>(source_i_),
                    std::span<const T>(rho), std::span<const T>(p), dt, params_.bulk_modulus > T(0) ? T(1) / params_.bulk_modulus : T(0),
                    ppe_, ppe_rows, params_.ppe_density);
@@ -430,8 +442,17 @@ public:
       const auto v = view();
       gradient_.gradient(kernel_, v, std::span<const T>(p),
                          std::span<const std::uint8_t>(particles_.template get<field::Surface>()), std::span<VecT>(grad_));
+      Vec<D, double> kick_sum = Vec<D, double>::Zero();
+      double kick_square = 0, ds_square = 0;
+      long fluid_count = 0;
       for (std::size_t i = 0; i < N; ++i)
-        u[i] = kind[i] == std::uint8_t(ParticleKind::Fluid) ? VecT(u_star_[i] - dt / rho[i] * grad_[i]) : u[i];
+        if (kind[i] == std::uint8_t(ParticleKind::Fluid)) {
+          const VecT k = dt / rho[i] * grad_[i];
+          u[i] = u_star_[i] - k;
+          kick_sum -= k.template cast<double>();
+          kick_square += double(k.squaredNorm());
+          ++fluid_count;
+        }
       if constexpr (Stabilization::active) {
         // The positions in v are already r* = r^k + dt u*; what still moves the particles this step is
         // u - u* (x += dt (u - u*) below). DS must predict the end-of-step separation from that motion:
@@ -445,8 +466,14 @@ public:
           for (std::size_t i = 0; i < N; ++i) motion_[i] = u[i] - u_star_[i];
           stabilization_.correction(v, std::span<const VecT>(motion_), std::span<const T>(rho), dt, std::span<VecT>(du_));
         }
-        for (std::size_t i = 0; i < N; ++i) u[i] += du_[i];
+        for (std::size_t i = 0; i < N; ++i) {
+          if (kind[i] == std::uint8_t(ParticleKind::Fluid)) ds_square += double(du_[i].squaredNorm());
+          u[i] += du_[i];
+        }
       }
+      projection_.add(double(dt), source_rows ? std::sqrt(source_square / double(source_rows)) : 0.0,
+                      rms_about_mean(kick_sum, kick_square, fluid_count),
+                      fluid_count ? std::sqrt(ds_square / double(fluid_count)) : 0.0);
       for (std::size_t i = 0; i < N; ++i)
         if (kind[i] == std::uint8_t(ParticleKind::Fluid)) x[i] = box_.wrap(x[i] + dt * (u[i] - u_star_[i]));
     }
@@ -669,6 +696,7 @@ private:
   FreeSurfaceParams<T> surface_{};
   PpeStats<T> last_ppe_{};
   PpeRunStats ppe_run_{};
+  ProjectionStats projection_{};
   FluidTimings timings_{};
   T courant_ = T(0.2), time_ = T(0), last_dt_ = T(0), remaining_ = T(0);
   StepLimit last_limit_ = StepLimit::user;
