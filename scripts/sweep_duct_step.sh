@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The step study of the duct of the sheetflow channel's section (docs/results/mps.md, "Session 18"): the
-# default enhanced fluid at six Courant numbers, two runs at a time on one thread each (about 5 minutes on two
+# default enhanced fluid at six Courant numbers, two runs at a time on one thread each (3.5 minutes on two
 # cores), gathered into one CSV and plotted against dt: the window mean velocity, the projection's source and
 # kicks, and the change from the smallest step against wall time.
 #   scripts/sweep_duct_step.sh [build dir]
