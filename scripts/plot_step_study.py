@@ -5,7 +5,7 @@ numbers: three panels against the run's mean dt (metric.dt_mean).
     /usr/bin/python3 scripts/plot_step_study.py sweep.csv step_study.png [--metric mean_velocity]
 
 (a) the metric (the duct's window mean velocity by default) against dt;
-(b) the projection statistics (metric.projection_source_rms, pressure_kick_rms, ds_kick_rms) against dt,
+(b) the projection statistics (metric.ppe_source_rms, pressure_kick_rms, ds_kick_rms) against dt,
     log-log, with a slope-1 line: a consistent projection's kicks would follow it;
 (c) |metric - metric at the smallest step| against wall time, log-log: the change bought by each halving.
 Rows without the metric or dt_mean (a run that failed) are reported on stderr and left out."""
@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 
-STATS = [("projection_source_rms", "PPE source rms [1/s]"), ("pressure_kick_rms", "pressure kick rms [m/s]"),
+STATS = [("ppe_source_rms", "PPE source rms [1/s]"), ("pressure_kick_rms", "pressure kick rms [m/s]"),
          ("ds_kick_rms", "DS kick rms [m/s]")]
 
 

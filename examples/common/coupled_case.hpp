@@ -3,7 +3,7 @@
 // the grain type with a fluid force, VTK output of fluid and grains, checkpoints and the closing summary.
 #include "common/checkpointing.hpp"
 #include "common/ppe_choice.hpp"
-#include "common/projection_metrics.hpp"
+#include "common/pressure_projection_metrics.hpp"
 
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
@@ -147,7 +147,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .metric("dem_steps", double(s.grains().steps()))
       .metric("fluid_list_builds", double(s.fluid().list_builds()));
   add_ppe_setup_metric(r, s.fluid());
-  add_projection_metrics(r, s.fluid().projection_stats());
+  add_pressure_projection_metrics(r, s.fluid().pressure_projection_stats());
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))

@@ -4,7 +4,7 @@
 #include "common/checkpointing.hpp"
 #include "common/keep_on_failure.hpp"
 #include "common/ppe_choice.hpp"
-#include "common/projection_metrics.hpp"
+#include "common/pressure_projection_metrics.hpp"
 #include "common/validate_as_flags.hpp"
 
 #include <demps/core/parallel.hpp>
@@ -200,7 +200,7 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
       .metric("ppe_failures", double(ppe.failures))
       .metric("fluid_list_builds", double(fluid.list_builds()));
   add_ppe_setup_metric(s, fluid);
-  add_projection_metrics(s, fluid.projection_stats());
+  add_pressure_projection_metrics(s, fluid.pressure_projection_stats());
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
       .parameter("ppe_solver", std::string(Fluid::ppe_solver_name))

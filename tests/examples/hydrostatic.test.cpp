@@ -44,7 +44,7 @@ TEST_CASE("hydrostatic --source-relaxation: taken by the standard source, refuse
 }
 
 TEST_CASE("hydrostatic: summary.json carries the projection statistics of the composed fluid", "[examples]") {
-  // examples/common/projection_metrics.hpp: the PPE source and the kicks (mps/projection_stats.hpp). A tank
+  // examples/common/pressure_projection_metrics.hpp: the PPE source and the kicks (mps/pressure_projection_stats.hpp). A tank
   // that starts from rest feels its weight at once, so the source and the pressure kick are not zero; a
   // fluid without stabilisation reports no DS kick.
   const fs::path d = fresh_dir("demps-hydrostatic-projection-metrics");
@@ -53,7 +53,7 @@ TEST_CASE("hydrostatic: summary.json carries the projection statistics of the co
     INFO(variant);
     REQUIRE(run_example("hydrostatic", "--out " + d.string() + common + " --variant " + variant, d / "run.log") == 0);
     const std::string json = text_of(d / "summary.json");
-    CHECK(summary_metric(json, "projection_source_rms") > 0);
+    CHECK(summary_metric(json, "ppe_source_rms") > 0);
     CHECK(summary_metric(json, "pressure_kick_rms") > 0);
     CHECK(summary_metric(json, "pressure_kick_power") > 0);
     const double ds = summary_metric(json, "ds_kick_rms");

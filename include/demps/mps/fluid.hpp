@@ -32,7 +32,7 @@
 #include "demps/mps/particle_kind.hpp"
 #include "demps/mps/ppe_assembly.hpp"
 #include "demps/mps/ppe_solver_concept.hpp"
-#include "demps/mps/projection_stats.hpp"
+#include "demps/mps/pressure_projection_stats.hpp"
 #include "demps/mps/source.hpp"
 #include "demps/mps/stabilization.hpp"
 #include "demps/mps/time_step.hpp"
@@ -152,8 +152,8 @@ public:
   const PpeRunStats& ppe_stats() const noexcept { return ppe_run_; }
   const PpeStats<T>& last_ppe() const noexcept { return last_ppe_; }
   /// The projection's source and velocity corrections over the steps since construction or the last
-  /// load_state (projection_stats.hpp; not saved in checkpoints).
-  const ProjectionStats& projection_stats() const noexcept { return projection_; }
+  /// load_state (pressure_projection_stats.hpp; not saved in checkpoints).
+  const PressureProjectionStats& pressure_projection_stats() const noexcept { return pressure_projection_; }
   /// The velocities the last step's viscous term read, indexed like particles(): the fluid's own, and -u~
   /// on wall and dummy particles (WallVelocity::extrapolated; empty with zero walls). For output and tests.
   const std::vector<VecT>& viscous_velocities() const noexcept { return wall_u_; }
@@ -260,7 +260,7 @@ public:
     last_dt_ = last_dt;
     last_limit_ = StepLimit(limit);
     ppe_run_ = run;
-    projection_ = ProjectionStats{};
+    pressure_projection_ = PressureProjectionStats{};
     remaining_ = T(0);
     initialized_ = false;
     if (initialized) {
@@ -398,7 +398,7 @@ public:
       ScopedTimer t(timings_.neighbor);
       if (needs_rebuild()) build_only();
     }
-    double source_square = 0;  // for projection_stats()
+    double source_square = 0;  // for pressure_projection_stats()
     long source_rows = 0;
     {
       ScopedTimer t(timings_.ppe_assembly);
@@ -471,7 +471,7 @@ public:
           u[i] += du_[i];
         }
       }
-      projection_.add(double(dt), source_rows ? std::sqrt(source_square / double(source_rows)) : 0.0,
+      pressure_projection_.add(double(dt), source_rows ? std::sqrt(source_square / double(source_rows)) : 0.0,
                       rms_about_mean(kick_sum, kick_square, fluid_count),
                       fluid_count ? std::sqrt(ds_square / double(fluid_count)) : 0.0);
       for (std::size_t i = 0; i < N; ++i)
@@ -696,7 +696,7 @@ private:
   FreeSurfaceParams<T> surface_{};
   PpeStats<T> last_ppe_{};
   PpeRunStats ppe_run_{};
-  ProjectionStats projection_{};
+  PressureProjectionStats pressure_projection_{};
   FluidTimings timings_{};
   T courant_ = T(0.2), time_ = T(0), last_dt_ = T(0), remaining_ = T(0);
   StepLimit last_limit_ = StepLimit::user;

@@ -1,5 +1,5 @@
 #pragma once
-// What the pressure projection did to the liquid, step by step, summed over a run (Fluid::projection_stats):
+// What the pressure projection did to the liquid, step by step, summed over a run (Fluid::pressure_projection_stats):
 //   source_rms  the rms over fluid particles off the free surface of the PPE's source s_i (source.hpp; with HS
 //               the velocity divergence the PPE is asked to remove) [1/s],
 //   kick_rms    the rms over fluid particles of the pressure correction -dt/rho grad p minus its mean over the
@@ -15,7 +15,7 @@
 
 namespace demps::mps {
 
-struct ProjectionStats {
+struct PressureProjectionStats {
   long steps = 0;
   double time = 0;  ///< simulated time covered [s]
   double source_rms_sum = 0, kick_rms_sum = 0, kick_square_sum = 0, ds_rms_sum = 0, ds_square_sum = 0;

@@ -1,4 +1,4 @@
-// The projection statistics (mps/projection_stats.hpp): their arithmetic, and that the fluid's record of a
+// The projection statistics (mps/pressure_projection_stats.hpp): their arithmetic, and that the fluid's record of a
 // step's PPE source and pressure kick is what the step did, recomputed from outside the solver.
 #include "tank_fixture.hpp"
 
@@ -10,7 +10,7 @@
 using namespace demps;
 
 TEST_CASE("projection stats: step means, per-second power and the rms about the mean", "[mps][projection]") {
-  mps::ProjectionStats s;
+  mps::PressureProjectionStats s;
   CHECK(s.kick_power() == 0.0);
   CHECK(s.source_rms_mean() == 0.0);
   s.add(0.1, 2.0, 0.3, 0.0);
@@ -60,8 +60,8 @@ TEST_CASE("projection stats: the fluid records the step's source and pressure ki
   tank.fluid.step();  // the first step settles the start (the column's first compression)
   for (int k = 0; k < 3; ++k) {
     const auto before = velocity_by_id(tank.fluid);
-    const double kick_sum_before = tank.fluid.projection_stats().kick_rms_sum;
-    const double source_sum_before = tank.fluid.projection_stats().source_rms_sum;
+    const double kick_sum_before = tank.fluid.pressure_projection_stats().kick_rms_sum;
+    const double source_sum_before = tank.fluid.pressure_projection_stats().source_rms_sum;
     const double dt = tank.fluid.step();
     const auto& fs = tank.fluid.particles();
     const auto& kind = fs.template get<mps::field::Kind>();
@@ -88,11 +88,11 @@ TEST_CASE("projection stats: the fluid records the step's source and pressure ki
     const double source = std::sqrt(source_square / double(rows));
     INFO("step " << tank.fluid.steps() << ": kick rms " << kick << " m/s, source rms " << source << " 1/s");
     CHECK(kick > 1e-4);  // the slosh does move the pressure
-    CHECK(tank.fluid.projection_stats().kick_rms_sum - kick_sum_before == Approx(kick).epsilon(1e-6));
-    CHECK(tank.fluid.projection_stats().source_rms_sum - source_sum_before == Approx(source).epsilon(1e-9));
+    CHECK(tank.fluid.pressure_projection_stats().kick_rms_sum - kick_sum_before == Approx(kick).epsilon(1e-6));
+    CHECK(tank.fluid.pressure_projection_stats().source_rms_sum - source_sum_before == Approx(source).epsilon(1e-9));
   }
-  CHECK(tank.fluid.projection_stats().steps == 4);
-  CHECK(tank.fluid.projection_stats().ds_rms_sum == 0.0);  // nothing stabilises
+  CHECK(tank.fluid.pressure_projection_stats().steps == 4);
+  CHECK(tank.fluid.pressure_projection_stats().ds_rms_sum == 0.0);  // nothing stabilises
 }
 
 TEST_CASE("projection stats: the stabilisation's kick is recorded where it acts", "[mps][projection]") {
@@ -109,7 +109,7 @@ TEST_CASE("projection stats: the stabilisation's kick is recorded where it acts"
   f.add(Vec<2, double>(-0.425 * l0, 0), mps::ParticleKind::Fluid, Vec<2, double>(0.05, 0));
   f.add(Vec<2, double>(0.425 * l0, 0), mps::ParticleKind::Fluid, Vec<2, double>(-0.05, 0));
   REQUIRE(f.step() == Approx(0.01));
-  const auto& s = f.projection_stats();
+  const auto& s = f.pressure_projection_stats();
   CHECK(s.steps == 1);
   CHECK(s.ds_rms_mean() == Approx(0.025).epsilon(1e-9));
   CHECK(s.ds_power() == Approx(0.025 * 0.025 / 0.01).epsilon(1e-9));
