@@ -59,7 +59,8 @@ def main(argv=None):
         pts = [(x, y) for x, y in zip(dts, ys) if y is not None and y > 0]
         if pts:
             ax[1].loglog(*zip(*pts), "o-", label=label)
-    ref = [(d / dts[-1]) * 0.5 * max(number(runs[-1][3], "metric.pressure_kick_rms") or 1e-3, 1e-12) for d in dts]
+    anchor = number(runs[-1][3], "metric.pressure_kick_rms") or 1e-3  # half the largest step's kick
+    ref = [0.5 * anchor * d / dts[-1] for d in dts]
     ax[1].loglog(dts, ref, "k:", label="slope 1 (consistent)")
     ax[1].set_xlabel("mean dt [ms]")
     ax[1].set_title("(b) the projection's source and kicks")

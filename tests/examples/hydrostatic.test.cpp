@@ -44,9 +44,10 @@ TEST_CASE("hydrostatic --source-relaxation: taken by the standard source, refuse
 }
 
 TEST_CASE("hydrostatic: summary.json carries the projection statistics of the composed fluid", "[examples]") {
-  // examples/common/pressure_projection_metrics.hpp: the PPE source and the kicks (mps/pressure_projection_stats.hpp). A tank
-  // that starts from rest feels its weight at once, so the source and the pressure kick are not zero; a
-  // fluid without stabilisation reports no DS kick.
+  // examples/common/pressure_projection_metrics.hpp: the PPE source and the kicks
+  // (mps/pressure_projection_stats.hpp). A tank that starts from rest feels its weight at once, so the source
+  // and the pressure kick are not zero; a fluid without stabilisation reports no DS kick (both DS metrics are
+  // read for every variant: summary_metric fails on a missing key).
   const fs::path d = fresh_dir("demps-hydrostatic-projection-metrics");
   const std::string common = " --dim 2 --l0 0.02 --width 0.2 --depth 0.2 --threads 1 --end-time 0.05";
   for (const std::string variant : {"enhanced", "hl-hs-ecs"}) {
@@ -56,9 +57,10 @@ TEST_CASE("hydrostatic: summary.json carries the projection statistics of the co
     CHECK(summary_metric(json, "ppe_source_rms") > 0);
     CHECK(summary_metric(json, "pressure_kick_rms") > 0);
     CHECK(summary_metric(json, "pressure_kick_power") > 0);
-    const double ds = summary_metric(json, "ds_kick_rms");
-    CHECK(summary_metric(json, "ds_kick_power") >= 0);
-    if (variant == "hl-hs-ecs") CHECK(ds == 0);
-    else CHECK(ds >= 0);
+    const double ds = summary_metric(json, "ds_kick_rms"), ds_power = summary_metric(json, "ds_kick_power");
+    if (variant == "hl-hs-ecs") {
+      CHECK(ds == 0);
+      CHECK(ds_power == 0);
+    }
   }
 }

@@ -5,7 +5,7 @@
 // not L p, this one is neither: it removes most of a smooth compression, but little of the divergence that a
 // disordered lattice reads in a shear, whose continuum divergence is zero. That divergence comes back every
 // step as the PPE's source, and it does not shrink with dt (in the duct of the sheetflow channel's section it
-// stays at about 1/s, 2 % of its mean shear rate U/(W/2), for dt from 0.19 to 1.09 ms): docs/theory/mps.md, "The HS
+// stays at about 1/s, 2 % of its mean shear rate U/(W/2), for dt from 0.049 to 1.09 ms): docs/theory/mps.md, "The HS
 // projection is not idempotent". This test pins the numbers quoted there (run it with -s to print).
 #include <catch2/catch.hpp>
 #include <demps/core/box.hpp>

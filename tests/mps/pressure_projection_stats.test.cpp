@@ -26,6 +26,8 @@ TEST_CASE("projection stats: step means, per-second power and the rms about the 
   CHECK(mps::rms_about_mean(Vec<2, double>(4, 0), 10.0, 2) == Approx(1.0));
   CHECK(mps::rms_about_mean(Vec<2, double>(2, 2), 4.0, 2) == Approx(0.0).margin(1e-12));
   CHECK(mps::rms_about_mean(Vec<2, double>(0, 0), 0.0, 0) == 0.0);
+  CHECK(mps::rms(8.0, 2) == Approx(2.0));  // {2, 2}
+  CHECK(mps::rms(0.0, 0) == 0.0);
 }
 
 namespace {

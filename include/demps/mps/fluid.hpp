@@ -471,9 +471,8 @@ public:
           u[i] += du_[i];
         }
       }
-      pressure_projection_.add(double(dt), source_rows ? std::sqrt(source_square / double(source_rows)) : 0.0,
-                      rms_about_mean(kick_sum, kick_square, fluid_count),
-                      fluid_count ? std::sqrt(ds_square / double(fluid_count)) : 0.0);
+      pressure_projection_.add(double(dt), rms(source_square, source_rows),
+                               rms_about_mean(kick_sum, kick_square, fluid_count), rms(ds_square, fluid_count));
       for (std::size_t i = 0; i < N; ++i)
         if (kind[i] == std::uint8_t(ParticleKind::Fluid)) x[i] = box_.wrap(x[i] + dt * (u[i] - u_star_[i]));
     }

@@ -36,6 +36,9 @@ struct PressureProjectionStats {
   double ds_power() const noexcept { return time > 0 ? ds_square_sum / time : 0.0; }
 };
 
+/// The rms of n values from the sum of their squares (0 for none).
+inline double rms(double square_sum, long n) noexcept { return n > 0 ? std::sqrt(square_sum / double(n)) : 0.0; }
+
 /// The rms of a set of vectors about their mean: sqrt(<|k|^2> - |<k>|^2), from the sums over n of them.
 template <class V>
 double rms_about_mean(const V& sum, double square_sum, long n) noexcept {
