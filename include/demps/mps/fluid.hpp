@@ -402,12 +402,14 @@ public:
     long source_rows = 0;
     {
       ScopedTimer t(timings_.ppe_assembly);
-      const auto v = view();
-      // n and (Dn/Dt)* at r* (dummy rows are never read: not computed, 0)
+      // n and (Dn/Dt)* at r* (dummy rows are never read: not computed, 0). The pass keeps the pairs it
+      // visits (in_range_), and every pass until the correction's end, at these same positions, reads them.
       if constexpr (Source::needs_rate)
-        number_density_and_rate(kernel_, v, std::span<const VecT>(u_star_), std::span<T>(n), std::span<T>(rate_star_));
+        number_density_and_rate(kernel_, view(), std::span<const VecT>(u_star_), std::span<T>(n),
+                                std::span<T>(rate_star_), &in_range_);
       else
-        number_density(kernel_, v, std::span<T>(n), Rows::carrying_pressure);
+        number_density(kernel_, view(), std::span<T>(n), Rows::carrying_pressure, &in_range_);
+      const auto v = view_in_range();
       auto& surface = particles_.template get<field::Surface>();
       detect_free_surface(kernel_, v, std::span<const T>(n), ref_.n0, surface_, std::span<std::uint8_t>(surface));
 #if defined(_OPENMP)
@@ -439,7 +441,7 @@ public:
     }
     {
       ScopedTimer t(timings_.correction);
-      const auto v = view();
+      const auto v = view_in_range();  // positions still r*
       gradient_.gradient(kernel_, v, std::span<const T>(p),
                          std::span<const std::uint8_t>(particles_.template get<field::Surface>()), std::span<VecT>(grad_));
       Vec<D, double> kick_sum = Vec<D, double>::Zero();
@@ -506,6 +508,13 @@ public:
   }
 
 private:
+  /// view() with the rows cut to re by this step's number-density pass at r* (in_range_): valid only
+  /// from that pass to the end of the correction, while neither the positions nor the list change.
+  PairView<D, T> view_in_range() const {
+    PairView<D, T> v = view();
+    v.in_range = &in_range_;
+    return v;
+  }
   static const Params& validated(const Params& p) {
     validate(p);
     return p;
@@ -526,6 +535,7 @@ private:
   /// it (dummies carry no pressure and do not move; they only count in the rows of others), and in a tank
   /// of the kernel's support the dummies are most of the walls (3 of the 4 layers at re = 3.1 l0).
   void build_list(std::span<const VecT> x, bool all_rows) {
+    ++list_version_;
     if (all_rows) {
       with_step_context([&] { cells_.build(x, neighbor::FullList{}, list_); });
       return;
@@ -585,13 +595,18 @@ private:
   /// around. Dummies carry no neighbour row, so the sums are scattered from the fluid rows. The rows are
   /// read in parallel, each thread over its contiguous block, listing its (wall, f, w) terms; the lists
   /// are added in thread order, which is the serial row order: the same sums for any thread count.
+  /// The (fluid, wall) pairs of the list change only when it is rebuilt (walls and dummies never become
+  /// fluid), so each thread keeps its block's pairs (wall_pairs_) from one build to the next and measures
+  /// only those: a pass over the few fluid rows near a wall instead of every fluid row's neighbours.
   void extrapolate_wall_velocity(const std::vector<VecT>& u, const std::vector<std::uint8_t>& kind) {
     const std::size_t N = u.size();
     wall_u_.assign(N, VecT::Zero());
     wall_w_.assign(N, T(0));
     const T re = kernel_.radius();
     const auto v = view();
+    const auto& x = particles_.template get<demps::field::Position>();
     wall_terms_.resize(std::size_t(parallel::max_threads()));
+    wall_pairs_.resize(std::size_t(parallel::max_threads()));
     int teams = 1;
 #if defined(_OPENMP)
 #pragma omp parallel
@@ -601,17 +616,28 @@ private:
 #if defined(_OPENMP)
 #pragma omp single
 #endif
-      teams = nt;
+      teams = nt;  // (implicit barrier)
+      auto& pairs = wall_pairs_[std::size_t(t)];
+      if (wall_pairs_version_ != list_version_ || wall_pairs_teams_ != nt) {
+        pairs.clear();
+        const auto block = parallel::block_of(static_cast<long long>(N), t, nt);
+        for (auto i = std::size_t(block.begin); i < std::size_t(block.end); ++i) {
+          if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
+          for (const Index j : list_.of(static_cast<Index>(i)))
+            if (kind[std::size_t(j)] != std::uint8_t(ParticleKind::Fluid)) pairs.push_back({std::size_t(j), i});
+        }
+      }
       auto& terms = wall_terms_[std::size_t(t)];
       terms.clear();
-      const auto block = parallel::block_of(static_cast<long long>(N), t, nt);
-      for (auto i = std::size_t(block.begin); i < std::size_t(block.end); ++i) {
-        if (kind[i] != std::uint8_t(ParticleKind::Fluid)) continue;
-        v.for_each_neighbor(i, re, [&](std::size_t j, const VecT&, T r) {
-          if (kind[j] != std::uint8_t(ParticleKind::Fluid)) terms.push_back({j, i, kernel_.w(r)});
-        });
+      const T re2 = re * re;
+      for (const WallPair& q : pairs) {  // PairView::for_each_neighbor's test, on these pairs only
+        const T r2 = v.box.nearest_image(x[q.wall] - x[q.fluid]).squaredNorm();
+        if (r2 >= re2 || r2 == T(0)) continue;
+        terms.push_back({q.wall, q.fluid, kernel_.w(std::sqrt(r2))});
       }
     }
+    wall_pairs_version_ = list_version_;
+    wall_pairs_teams_ = teams;
     for (int t = 0; t < teams; ++t)
       for (const auto& term : wall_terms_[std::size_t(t)]) {
         wall_u_[term.wall] += term.w * u[term.fluid];
@@ -680,6 +706,7 @@ private:
   Solver solver_;
   neighbor::CellList<D, T> cells_;
   neighbor::NeighborList list_;
+  InRangeRows<T> in_range_;  // list_ cut to re at r* by the step's number-density pass (view_in_range)
   std::vector<std::uint8_t> skip_row_;  // 1 for the rows build_list leaves empty (dummies)
   Storage particles_;
   std::vector<VecT> x_built_, u_star_, grad_, du_, motion_;
@@ -691,6 +718,12 @@ private:
     T w;
   };
   std::vector<std::vector<WallTerm>> wall_terms_;  // per thread (extrapolate_wall_velocity)
+  struct WallPair {
+    std::size_t wall, fluid;
+  };
+  std::vector<std::vector<WallPair>> wall_pairs_;  // per thread: the list's (fluid, wall) pairs, row order
+  long list_version_ = 0, wall_pairs_version_ = -1;  // builds of list_; the build wall_pairs_ were taken from
+  int wall_pairs_teams_ = 0;
   PpeSystem<T> ppe_;
   FreeSurfaceParams<T> surface_{};
   PpeStats<T> last_ppe_{};

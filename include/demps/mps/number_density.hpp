@@ -7,6 +7,7 @@
 #include "demps/mps/pair_view.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <span>
 
 namespace demps::mps {
@@ -15,17 +16,34 @@ namespace demps::mps {
 /// particle's own n and rate are never read by the fluid step: they get 0).
 enum class Rows { all, carrying_pressure };
 
+/// With `keep`, the pass also records the pairs it visits (InRangeRows, pair_view.hpp): the rows of the
+/// particles it computes, cut to re; the others whole.
 template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
-void number_density(const K& k, const PairView<D, T>& v, std::span<T> n, Rows rows = Rows::all) {
+void number_density(const K& k, const PairView<D, T>& v, std::span<T> n, Rows rows = Rows::all,
+                    InRangeRows<T>* keep = nullptr) {
   const auto N = static_cast<std::ptrdiff_t>(v.size());
+  const T re = k.radius();
+  std::optional<InRangeWriter<T>> writer;
+  if (keep) writer.emplace(v.list, *keep, re);
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
   for (std::ptrdiff_t ii = 0; ii < N; ++ii) {
     const auto i = std::size_t(ii);
     T s = 0;
-    if (rows == Rows::all || v.kind_of(i) != ParticleKind::Dummy)
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
+    if (rows == Rows::all || v.kind_of(i) != ParticleKind::Dummy) {
+      if (writer) {
+        auto row = writer->row(i);
+        v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T r) {
+          s += k.w(r);
+          row.keep(j);
+        });
+      } else {
+        v.for_each_neighbor(i, re, [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
+      }
+    } else if (writer) {
+      writer->copy_row(i);
+    }
     n[i] = s;
   }
 }
@@ -48,11 +66,15 @@ void number_density_rate(const K& k, const PairView<D, T>& v, std::span<const Ve
 
 /// Both in one pass over the pairs, for the rows that carry pressure (Rows::carrying_pressure: dummies get
 /// 0). What the fluid step uses: half the pair traversals of two separate calls, none for dummy rows.
-/// Bit-identical to number_density and number_density_rate on the rows it computes.
+/// Bit-identical to number_density and number_density_rate on the rows it computes. `keep` as in
+/// number_density.
 template <kernel::Kernel K, int D = K::dim, Scalar T = typename K::scalar>
 void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<const Vec<D, T>> u, std::span<T> n,
-                             std::span<T> rate) {
+                             std::span<T> rate, InRangeRows<T>* keep = nullptr) {
   const auto N = static_cast<std::ptrdiff_t>(v.size());
+  const T re = k.radius();
+  std::optional<InRangeWriter<T>> writer;
+  if (keep) writer.emplace(v.list, *keep, re);
 #if defined(_OPENMP)
 #pragma omp parallel for schedule(static)
 #endif
@@ -61,10 +83,21 @@ void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<cons
     T s = 0, q = 0;
     if (v.kind_of(i) != ParticleKind::Dummy) {
       const Vec<D, T> ui = u[i];
-      v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+      auto pair = [&](std::size_t j, const Vec<D, T>& d, T r) {
         s += k.w(r);
         q += kernel::dw_over_r(k, r) * d.dot(u[j] - ui);
-      });
+      };
+      if (writer) {
+        auto row = writer->row(i);
+        v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
+          pair(j, d, r);
+          row.keep(j);
+        });
+      } else {
+        v.for_each_neighbor(i, re, pair);
+      }
+    } else if (writer) {
+      writer->copy_row(i);
     }
     n[i] = s;
     rate[i] = q;

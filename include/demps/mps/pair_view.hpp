@@ -6,10 +6,26 @@
 #include "demps/mps/particle_kind.hpp"
 #include "demps/neighbor/neighbor_list.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace demps::mps {
+
+/// The rows of a neighbour list cut to the pairs within `radius` at one set of positions, in the list's
+/// order: row i is indices[list.offsets[i] .. end[i]) (the list's own offsets, so rows are filled in
+/// parallel without a count pass). A row the filling pass did not measure is copied whole. The Verlet
+/// list carries its skin, 0.3 l0 on re = 3.1 l0: a quarter of its entries lie outside re, and every pass
+/// over it pays their distance and a branch that mispredicts; the passes that share the positions of the
+/// filling pass read these rows instead (Fluid::step, between the number density at r* and the
+/// correction). Same pairs, same order, so bit-identical sums (tests/mps/pair_view.test.cpp).
+template <Scalar T>
+struct InRangeRows {
+  std::vector<Index> indices;  ///< sized like the list's indices; row i's pairs start at list.offsets[i]
+  std::vector<Index> end;      ///< one past row i's last pair
+  T radius = T(0);             ///< the pairs kept: 0 < |r_ij| < radius
+};
 
 template <int D, Scalar T>
 struct PairView {
@@ -17,6 +33,9 @@ struct PairView {
   std::span<const Vec<D, T>> x;
   const neighbor::NeighborList& list;  // a full list whose cutoff is >= re
   std::span<const std::uint8_t> kind;  // ParticleKind per particle
+  /// Optional (nullptr = the whole list): list's rows cut to radius at these very positions. Visits with
+  /// re <= in_range->radius read them; larger radii read the list.
+  const InRangeRows<T>* in_range = nullptr;
 
   std::size_t size() const noexcept { return x.size(); }
   ParticleKind kind_of(std::size_t i) const noexcept { return static_cast<ParticleKind>(kind[i]); }
@@ -39,9 +58,19 @@ struct PairView {
 private:
   template <bool WithDistance, class F>
   void visit(std::size_t i, T re, F& f) const {
+    if (in_range && re <= in_range->radius) {
+      const auto b = static_cast<std::size_t>(list.offsets[i]);
+      scan<WithDistance>(i, std::span<const Index>(in_range->indices.data() + b,
+                                                   static_cast<std::size_t>(in_range->end[i]) - b), re, f);
+    } else {
+      scan<WithDistance>(i, list.of(static_cast<Index>(i)), re, f);
+    }
+  }
+  template <bool WithDistance, class F>
+  [[gnu::always_inline]] inline void scan(std::size_t i, std::span<const Index> row, T re, F& f) const {
     const Vec<D, T> xi = x[i];
     const T re2 = re * re;
-    for (const Index jj : list.of(static_cast<Index>(i))) {
+    for (const Index jj : row) {
       const auto j = static_cast<std::size_t>(jj);
       const Vec<D, T> d = box.nearest_image(x[j] - xi);  // positions are wrapped after every move
       const T r2 = d.squaredNorm();
@@ -52,6 +81,47 @@ private:
         f(j);
     }
   }
+};
+
+/// Fills an InRangeRows while a pass visits each row's pairs within `radius` (the pass's own radius: the
+/// rows then hold exactly the pairs it saw): `auto r = writer.row(i); ... r.keep(j) ...` in visiting order,
+/// the row closes when r goes out of scope. Rows the pass does not visit are copied whole (copy_row).
+template <Scalar T>
+class InRangeWriter {
+public:
+  InRangeWriter(const neighbor::NeighborList& list, InRangeRows<T>& rows, T radius) : list_(list), rows_(rows) {
+    rows_.indices.resize(list.indices.size());
+    rows_.end.resize(list.particles());
+    rows_.radius = radius;
+  }
+  void copy_row(std::size_t i) const noexcept {
+    const auto b = static_cast<std::size_t>(list_.offsets[i]), e = static_cast<std::size_t>(list_.offsets[i + 1]);
+    std::copy(list_.indices.begin() + std::ptrdiff_t(b), list_.indices.begin() + std::ptrdiff_t(e),
+              rows_.indices.begin() + std::ptrdiff_t(b));
+    rows_.end[i] = list_.offsets[i + 1];
+  }
+  class Row {
+  public:
+    Row(Index* first, Index& end, Index start) : at_(first), first_(first), end_(end), start_(start) {}
+    Row(const Row&) = delete;
+    Row& operator=(const Row&) = delete;
+    ~Row() { end_ = start_ + static_cast<Index>(at_ - first_); }
+    void keep(std::size_t j) noexcept { *at_++ = static_cast<Index>(j); }
+
+  private:
+    Index* at_;
+    Index* const first_;
+    Index& end_;
+    const Index start_;
+  };
+  Row row(std::size_t i) const noexcept {
+    const Index start = list_.offsets[i];
+    return Row(rows_.indices.data() + start, rows_.end[i], start);
+  }
+
+private:
+  const neighbor::NeighborList& list_;
+  InRangeRows<T>& rows_;
 };
 
 }  // namespace demps::mps
