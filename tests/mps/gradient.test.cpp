@@ -174,3 +174,43 @@ TEMPLATE_TEST_CASE_SIG("one-pass gradients equal the two-pass minimum-pressure s
   CHECK(fluid > 50);
   CHECK(corrected > 0);
 }
+
+TEMPLATE_TEST_CASE_SIG("GC correction: the trace-determinant shortcut makes the eigenvalues' decision", "[mps][gradient]",
+                       ((int D), D), (2), (3)) {
+  // CorrectedGradient::correction skips the eigensolve where det M (D-1)^(D-1) / t^D clears
+  // gc_min_eigenvalue (gradient.hpp). Moment matrices of every conditioning, from isotropic to a support
+  // on one side, must get exactly what the eigenvalue test gives: M^-1 where l_min > 0.05 l_max, else I.
+  using T = double;
+  using G = mps::CorrectedGradient<D, T>;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<T> angle(0, T(6.283185307179586)), unit(0, 1);
+  int inverted = 0, identity = 0, near_threshold = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // M = R diag(l) R^T with l_min / l_max spread over [0, 0.3] (around 0.05) and [0.3, 1].
+    Vec<D, T> l;
+    for (int a = 0; a < D; ++a) l[a] = T(0.5) + unit(rng);
+    const T ratio = trial % 2 ? T(0.3) * unit(rng) : T(0.3) + T(0.7) * unit(rng);
+    l[0] = ratio * l.maxCoeff();
+    Mat<D, T> R;
+    if constexpr (D == 2) {
+      const T a = angle(rng);
+      R << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    } else {
+      R = (Eigen::AngleAxis<T>(angle(rng), Vec<D, T>(unit(rng), unit(rng), unit(rng) + T(0.1)).normalized()))
+              .toRotationMatrix();
+    }
+    const Mat<D, T> M = T(37) * R * l.asDiagonal() * R.transpose();  // any scale: the test is scale-free
+    Eigen::SelfAdjointEigenSolver<Mat<D, T>> es;
+    es.computeDirect(M, Eigen::EigenvaluesOnly);
+    const auto ev = es.eigenvalues();
+    const bool well = ev.minCoeff() > G::gc_min_eigenvalue * ev.maxCoeff() && ev.maxCoeff() > T(0);
+    const Mat<D, T> want = well ? Mat<D, T>(M.inverse()) : Mat<D, T>::Identity();
+    const Mat<D, T> got = G::correction(M);
+    CHECK(got == want);  // bit for bit: both paths return M.inverse() or I
+    (well ? inverted : identity) += 1;
+    near_threshold += std::abs(ev.minCoeff() / ev.maxCoeff() - G::gc_min_eigenvalue) < T(0.01) ? 1 : 0;
+  }
+  CHECK(inverted > 5000);
+  CHECK(identity > 1000);
+  CHECK(near_threshold > 100);
+}

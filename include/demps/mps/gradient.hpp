@@ -139,6 +139,14 @@ public:
 
   /// C_i = M^-1 (eq. 15 with V_i = 1/n0), or I where M is ill-conditioned.
   static Mat<D, T> correction(const Mat<D, T>& M) {
+    // M = sum c_ij r_ij (x) r_ij is positive semi-definite, so with trace t and eigenvalues 0 <= l_1 <= ...
+    // <= l_D: l_D <= t, and the other D-1 multiply to at most (t / (D-1))^(D-1) (AM-GM), so
+    // l_1 >= det M (D-1)^(D-1) / t^(D-1). Where that bound alone clears gc_min_eigenvalue t (with a 2 %
+    // margin for round-off), l_1 > gc_min_eigenvalue l_D holds and the eigenvalues need not be computed:
+    // the same decision, a sixtieth of the cost (a 3x3 eigensolve is ~65 ns, most of a particle's time).
+    const T t = M.trace(), det = M.determinant();
+    constexpr T spread = D == 3 ? T(4) : T(1);  // (D-1)^(D-1)
+    if (t > T(0) && det * spread > T(1.02) * gc_min_eigenvalue * t * t * (D == 3 ? t : T(1))) return M.inverse();
     Eigen::SelfAdjointEigenSolver<Mat<D, T>> es;
     es.computeDirect(M, Eigen::EigenvaluesOnly);
     const auto ev = es.eigenvalues();
