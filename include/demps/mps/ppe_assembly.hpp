@@ -147,9 +147,12 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
 #pragma omp single
 #endif
     {
-      A.resize(rows, rows);
+      A.resize(rows, rows);  // keeps A's storage (size 0)
       Index nnz = 0;
       for (std::ptrdiff_t r = 0; r < rows; ++r) nnz += sys.row_nnz[std::size_t(r)];
+      // Grown with 5 % to spare: resizeNonZeros alone allocates exactly nnz, so every step whose nnz
+      // tops the largest so far got fresh memory (hundreds of MB at paper scale), paid in page faults.
+      if (A.data().allocatedSize() < nnz) A.reserve(nnz + nnz / 20);
       A.resizeNonZeros(nnz);
       Index* outer = A.outerIndexPtr();
       outer[0] = 0;
