@@ -95,7 +95,7 @@ TEST_CASE("PPE rows: the AMG solver in a fluid keeps its hierarchy across steps 
   }
   INFO("hierarchy kept in " << kept << " of " << steps << " steps; largest pressure difference " << worst
                             << " rho g H");
-  CHECK(kept >= steps / 2);  // rebuilt every 10th step (AmgParams::rebuild_every) or after a sort, not every step
+  CHECK(kept >= steps / 2);  // rebuilt every 30th step (AmgParams::rebuild_every) or after a sort, not every step
   CHECK(worst < 1e-4);
   CHECK(amg.fluid.ppe_stats().failures == 0);
 }

@@ -45,9 +45,11 @@ struct AmgParams {
   int pre_sweeps = 1, post_sweeps = 1;   ///< smoother sweeps; equal counts keep the cycle symmetric
   /// Full rebuild at every k-th compute() (1: every step). Between rebuilds the hierarchy is refreshed as
   /// `refresh` says. Measured (docs/results/ppe.md): a hierarchy kept for 10 steps of a drifting lattice
-  /// needs no more iterations than a fresh one, and the full setup costs ~15 counted (far more measured)
-  /// products with A, so the default amortises it over 10 steps.
-  int rebuild_every = 10;
+  /// needs no more iterations than a fresh one, and the full setup costs ~15 counted (~77 measured)
+  /// products with A, 2.7 solves at paper scale. In the coupled channel a hierarchy kept for 30 steps
+  /// needs 3 % more iterations and the PPE takes 19 % less time than with 10 (docs/results/ppe.md,
+  /// "Session 19"); rebuild_growth still rebuilds a hierarchy that has gone stale sooner.
+  int rebuild_every = 30;
   AmgRefresh refresh = AmgRefresh::fine_only;
   /// Rebuild at the next compute() when a solve on a kept hierarchy needs more than
   /// rebuild_growth * (iterations of the first solve after the last rebuild) + 2 iterations: a guard for a
