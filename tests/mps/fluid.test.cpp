@@ -222,3 +222,67 @@ TEST_CASE("the fluid's rebuilt neighbour list leaves dummy rows empty and keeps 
   CHECK(dummies > 100);
   CHECK(rows_checked > 100);
 }
+
+namespace {
+/// A sloshing, swirling start: particles cross the skin (list rebuilds), join and leave the surface.
+template <class Tank>
+void stir(Tank& tank) {
+  auto& fs = tank.fluid.particles();
+  const auto& x = fs.template get<field::Position>();
+  auto& u = fs.template get<field::Velocity>();
+  const auto& kind = fs.template get<mps::field::Kind>();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid))
+      u[i] = Vec<3, double>(0.4 * std::sin(31 * x[i][2]), 0.3 * std::cos(17 * x[i][0]), 0.1 * std::sin(23 * x[i][1]));
+}
+}  // namespace
+
+TEST_CASE("the walls' kept pairs give the walls' velocity of the current list after rebuilds", "[mps][fluid]") {
+  // extrapolate_wall_velocity keeps each thread's (fluid, wall) pairs from one list build to the next.
+  // After steps with rebuilds, the walls' velocities must still be -sum_f w u_f / sum_f w over the fluid
+  // particles within re now, recomputed here by brute force.
+  using F = mps::EnhancedFluid<3, double>;
+  const double l0 = 0.02;
+  test::Tank<F> tank(8 * l0, 5 * l0, l0, 9.81);
+  stir(tank);
+  for (int k = 0; k < 30; ++k) tank.fluid.step();
+  REQUIRE(tank.fluid.list_builds() > 3);
+  // The velocities the next prediction extrapolates from are this state's; step once more and compare
+  // with the state it started from.
+  const auto fs = tank.fluid.particles();  // a copy: the state at the start of the step
+  tank.fluid.step();
+  const auto& x = fs.template get<field::Position>();
+  const auto& u = fs.template get<field::Velocity>();
+  const auto& kind = fs.template get<mps::field::Kind>();
+  const auto& id = fs.template get<field::Id>();
+  const auto& k = tank.fluid.kernel();
+  // viscous_velocities() is in the order of the step (after its sort, if it sorted): match by id
+  const auto& seen_by_index = tank.fluid.viscous_velocities();
+  const auto& id_after = tank.fluid.particles().template get<field::Id>();
+  std::vector<Vec<3, double>> seen(x.size());
+  for (std::size_t i = 0; i < id_after.size(); ++i) {
+    const auto at = std::size_t(std::find(id.begin(), id.end(), id_after[i]) - id.begin());
+    REQUIRE(at < x.size());
+    seen[at] = seen_by_index[i];
+  }
+  std::size_t walls_with_fluid = 0;
+  double worst = 0;
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (kind[j] == std::uint8_t(mps::ParticleKind::Fluid)) continue;
+    Vec<3, double> s = Vec<3, double>::Zero();
+    double w = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (kind[i] != std::uint8_t(mps::ParticleKind::Fluid)) continue;
+      const double r = tank.fluid.box().nearest_image(x[j] - x[i]).norm();
+      if (r > 0 && r < k.radius()) {
+        s += k.w(r) * u[i];
+        w += k.w(r);
+      }
+    }
+    const Vec<3, double> want = w > 0 ? Vec<3, double>(-s / w) : Vec<3, double>::Zero();
+    worst = std::max(worst, (seen[j] - want).norm());
+    walls_with_fluid += w > 0 ? 1 : 0;
+  }
+  CHECK(walls_with_fluid > 100);
+  CHECK(worst < 1e-12);
+}
