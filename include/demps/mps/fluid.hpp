@@ -603,7 +603,6 @@ private:
     wall_u_.assign(N, VecT::Zero());
     wall_w_.assign(N, T(0));
     const T re = kernel_.radius();
-    const auto v = view();
     const auto& x = particles_.template get<demps::field::Position>();
     wall_terms_.resize(std::size_t(parallel::max_threads()));
     wall_pairs_.resize(std::size_t(parallel::max_threads()));
@@ -631,7 +630,7 @@ private:
       terms.clear();
       const T re2 = re * re;
       for (const WallPair& q : pairs) {  // PairView::for_each_neighbor's test, on these pairs only
-        const T r2 = v.box.nearest_image(x[q.wall] - x[q.fluid]).squaredNorm();
+        const T r2 = box_.nearest_image(x[q.wall] - x[q.fluid]).squaredNorm();
         if (r2 >= re2 || r2 == T(0)) continue;
         terms.push_back({q.wall, q.fluid, kernel_.w(std::sqrt(r2))});
       }

@@ -32,15 +32,8 @@ void number_density(const K& k, const PairView<D, T>& v, std::span<T> n, Rows ro
     const auto i = std::size_t(ii);
     T s = 0;
     if (rows == Rows::all || v.kind_of(i) != ParticleKind::Dummy) {
-      if (writer) {
-        auto row = writer->row(i);
-        v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T r) {
-          s += k.w(r);
-          row.keep(j);
-        });
-      } else {
-        v.for_each_neighbor(i, re, [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
-      }
+      for_each_neighbor_keeping(v, writer ? &*writer : nullptr, i, re,
+                                [&](std::size_t, const Vec<D, T>&, T r) { s += k.w(r); });
     } else if (writer) {
       writer->copy_row(i);
     }
@@ -83,19 +76,10 @@ void number_density_and_rate(const K& k, const PairView<D, T>& v, std::span<cons
     T s = 0, q = 0;
     if (v.kind_of(i) != ParticleKind::Dummy) {
       const Vec<D, T> ui = u[i];
-      auto pair = [&](std::size_t j, const Vec<D, T>& d, T r) {
+      for_each_neighbor_keeping(v, writer ? &*writer : nullptr, i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
         s += k.w(r);
         q += kernel::dw_over_r(k, r) * d.dot(u[j] - ui);
-      };
-      if (writer) {
-        auto row = writer->row(i);
-        v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
-          pair(j, d, r);
-          row.keep(j);
-        });
-      } else {
-        v.for_each_neighbor(i, re, pair);
-      }
+      });
     } else if (writer) {
       writer->copy_row(i);
     }

@@ -124,4 +124,19 @@ private:
   InRangeRows<T>& rows_;
 };
 
+/// v.for_each_neighbor(i, re, f); with a writer (not null), row i of its InRangeRows also gets the pairs
+/// visited, in order. The passes that fill the rows (number_density.hpp) visit through this.
+template <int D, Scalar T, class F>
+void for_each_neighbor_keeping(const PairView<D, T>& v, const InRangeWriter<T>* writer, std::size_t i, T re, F&& f) {
+  if (!writer) {
+    v.for_each_neighbor(i, re, f);
+    return;
+  }
+  auto row = writer->row(i);
+  v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
+    f(j, d, r);
+    row.keep(j);
+  });
+}
+
 }  // namespace demps::mps
