@@ -15,6 +15,7 @@
 #include "demps/mps/ppe_solvers/bicgstab.hpp"
 #include "demps/mps/ppe_solvers/conjugate_gradient.hpp"
 #include "demps/mps/source.hpp"
+#include "demps/mps/sparse_storage.hpp"
 #include "demps/mps/stabilization.hpp"
 #include "demps/mps/time_step.hpp"
 #include "demps/mps/variants.hpp"

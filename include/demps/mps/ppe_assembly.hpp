@@ -26,6 +26,7 @@
 #include "demps/mps/laplacian.hpp"
 #include "demps/mps/pair_view.hpp"
 #include "demps/mps/ppe_solver_concept.hpp"
+#include "demps/mps/sparse_storage.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -150,10 +151,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       A.resize(rows, rows);  // keeps A's storage (size 0)
       Index nnz = 0;
       for (std::ptrdiff_t r = 0; r < rows; ++r) nnz += sys.row_nnz[std::size_t(r)];
-      // Grown with 5 % to spare: resizeNonZeros alone allocates exactly nnz, so every step whose nnz
-      // tops the largest so far got fresh memory (hundreds of MB at paper scale), paid in page faults.
-      if (A.data().allocatedSize() < nnz) A.reserve(nnz + nnz / 20);
-      A.resizeNonZeros(nnz);
+      resize_nonzeros_for_refill(A, nnz);
       Index* outer = A.outerIndexPtr();
       outer[0] = 0;
       for (std::ptrdiff_t r = 0; r < rows; ++r) outer[r + 1] = outer[r] + sys.row_nnz[std::size_t(r)];

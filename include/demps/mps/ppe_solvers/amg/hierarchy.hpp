@@ -12,6 +12,7 @@
 #include "demps/mps/ppe_solvers/amg/sparse_product.hpp"
 #include "demps/mps/ppe_solvers/amg/spectral_radius.hpp"
 #include "demps/mps/ppe_solvers/parallel_kernels.hpp"
+#include "demps/mps/sparse_storage.hpp"
 
 #include <Eigen/Dense>
 
@@ -112,7 +113,7 @@ public:
     Matrix& F = levels_[0].A;
     const Index n = static_cast<Index>(A.rows());
     if (F.rows() != n || F.cols() != n) F.resize(n, n);
-    F.resizeNonZeros(A.nonZeros());
+    resize_nonzeros_for_refill(F, static_cast<Index>(A.nonZeros()));
     fine_diag_.resize(n);
     fine_sq_.resize(n);
     // The smoother's row quantities come with the conversion: one pass over A instead of two.
