@@ -55,6 +55,13 @@ struct PairView {
     visit<false>(i, re, f);
   }
 
+  /// How many entries a visit of row i with radius re scans: a bound on the pairs it can report.
+  std::size_t row_length(std::size_t i, T re) const noexcept {
+    const auto b = static_cast<std::size_t>(list.offsets[i]);
+    if (in_range && re <= in_range->radius) return static_cast<std::size_t>(in_range->end[i]) - b;
+    return static_cast<std::size_t>(list.offsets[i + 1]) - b;
+  }
+
 private:
   template <bool WithDistance, class F>
   void visit(std::size_t i, T re, F& f) const {

@@ -43,10 +43,16 @@ struct PpeSystem {
   std::vector<Index> row_of;    ///< particle -> row, -1 if not an unknown
   std::vector<Index> particle;  ///< row -> particle
   std::vector<Index> row_nnz;   ///< scratch: nonzeros per row
+  /// scratch, per particle: its column in the rows of its neighbours, or no_column (a Dirichlet
+  /// neighbour: surface, or no row) or dummy_column (not in the equation at all). One lookup per pair for
+  /// what took three (kind, row_of, surface).
+  std::vector<Index> column;
+  static constexpr Index no_column = -1, dummy_column = -2;
   std::vector<T> inv_rho;       ///< scratch: 1 / rho per particle (PpeDensity::pair)
-  struct alignas(64) Stage {  // a cache line each: every push_back writes the vector's end pointer
-    std::vector<Index> col;
+  struct alignas(64) Stage {  // a cache line each (the threads write their own `used`)
+    std::vector<Index> col;      // sized to the block's bound once, then reused: no push_back per entry
     std::vector<T> val;
+    std::size_t used = 0;        // entries of this step
   };
   std::vector<Stage> stage;     ///< scratch: each thread's rows before they are copied into A
 };
@@ -83,6 +89,19 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
 #endif
     for (std::ptrdiff_t i = 0; i < n; ++i) sys.inv_rho[std::size_t(i)] = T(1) / rho[std::size_t(i)];
   }
+  sys.column.resize(N);
+  {
+    const auto n = static_cast<std::ptrdiff_t>(N);
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+#endif
+    for (std::ptrdiff_t jj = 0; jj < n; ++jj) {
+      const auto j = std::size_t(jj);
+      sys.column[j] = v.kind_of(j) == ParticleKind::Dummy ? PpeSystem<T>::dummy_column
+                      : (sys.row_of[j] < 0 || surface[j])  ? PpeSystem<T>::no_column
+                                                            : sys.row_of[j];
+    }
+  }
   sys.row_nnz.assign(std::size_t(rows), 0);
   sys.b.resize(rows);
   sys.x.resize(rows);
@@ -99,14 +118,23 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
     // A one after the other, so A does not depend on the thread count.
     const auto [lo, hi] = parallel::block_of(rows, parallel::thread_id(), parallel::team_size());
     auto& st = sys.stage[std::size_t(parallel::thread_id())];
-    st.col.clear();
-    st.val.clear();
+    {  // at most one entry per pair visited, plus the diagonal
+      std::size_t bound = 0;
+      for (std::ptrdiff_t r = lo; r < hi; ++r) bound += v.row_length(std::size_t(sys.particle[std::size_t(r)]), re) + 1;
+      if (st.col.size() < bound) {
+        st.col.resize(bound + bound / 20);
+        st.val.resize(bound + bound / 20);
+      }
+    }
+    Index* const col = st.col.data();
+    T* const value = st.val.data();
+    std::size_t at = 0;
     for (std::ptrdiff_t r = lo; r < hi; ++r) {
       const auto i = std::size_t(sys.particle[std::size_t(r)]);
-      const std::size_t first = st.col.size();
+      const std::size_t first = at;
       if (surface[i]) {  // stable layout: p_i = 0 as an identity row
-        st.col.push_back(static_cast<Index>(r));
-        st.val.push_back(T(1));
+        col[at] = static_cast<Index>(r);
+        value[at++] = T(1);
         sys.b[r] = T(0);
         sys.x[r] = T(0);
         sys.row_nnz[std::size_t(r)] = 1;
@@ -118,31 +146,30 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       const T inv_rho_i = pair ? sys.inv_rho[i] : T(0);
       T diag = (pair ? T(1) : rho[i]) * inv_bulk_modulus / (dt * dt);
       v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T rr) {
-        if (v.kind_of(j) == ParticleKind::Dummy) return;
+        const Index cj = sys.column[j];
+        if (cj == PpeSystem<T>::dummy_column) return;
         const T c = lap.coefficient(k, rr);
         if (c == T(0)) return;  // no coupling (HL's clipped lobe, laplacian.hpp): no entry, no diagonal part
         const T L = pair ? c * T(0.5) * (inv_rho_i + sys.inv_rho[j]) : c;
         diag += L;
-        const Index cj = sys.row_of[j];
-        if (cj < 0 || surface[j]) return;
+        if (cj < 0) return;  // a Dirichlet neighbour: its part stays on the diagonal
         if (diag_pos == SIZE_MAX && cj > r) {
-          diag_pos = st.col.size();
-          st.col.push_back(static_cast<Index>(r));
-          st.val.push_back(T(0));
+          diag_pos = at;
+          col[at++] = static_cast<Index>(r);
         }
-        st.col.push_back(cj);
-        st.val.push_back(-L);
+        col[at] = cj;
+        value[at++] = -L;
       });
       if (diag_pos == SIZE_MAX) {
-        diag_pos = st.col.size();
-        st.col.push_back(static_cast<Index>(r));
-        st.val.push_back(T(0));
+        diag_pos = at;
+        col[at++] = static_cast<Index>(r);
       }
-      st.val[diag_pos] = diag;
-      sys.row_nnz[std::size_t(r)] = static_cast<Index>(st.col.size() - first);
+      value[diag_pos] = diag;
+      sys.row_nnz[std::size_t(r)] = static_cast<Index>(at - first);
       sys.b[r] = -(pair ? T(1) : rho[i]) / dt * source[i];
       sys.x[r] = p[i];
     }
+    st.used = at;
 #if defined(_OPENMP)
 #pragma omp barrier
 #pragma omp single
@@ -159,9 +186,9 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       val = A.valuePtr();
     }  // (implicit barrier)
     if (lo < hi) {
-      const auto at = std::size_t(A.outerIndexPtr()[lo]);
-      std::copy(st.col.begin(), st.col.end(), inner + at);
-      std::copy(st.val.begin(), st.val.end(), val + at);
+      const auto to = std::size_t(A.outerIndexPtr()[lo]);
+      std::copy(col, col + st.used, inner + to);
+      std::copy(value, value + st.used, val + to);
     }
   }
 }
