@@ -64,6 +64,10 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
     vr.for_each_neighbor(i, re + T(0.2) * l0, [&](std::size_t j, const V&, T) { wide.push_back(j); });
     v.for_each_neighbor(i, re + T(0.2) * l0, [&](std::size_t j, const V&, T) { wide_plain.push_back(j); });
     CHECK(wide == wide_plain);
+    // row_length: what a visit scans, so a bound on what it reports (the assembly sizes its stage by it)
+    CHECK(vr.row_length(i, re) == got.size());
+    CHECK(v.row_length(i, re) == all.size());
+    CHECK(vr.row_length(i, re + T(0.2) * l0) == all.size());
   }
   CHECK(double(kept) < 0.85 * double(listed));  // the skin's pairs are gone
   CHECK(double(kept) > 0.5 * double(listed));
