@@ -366,7 +366,7 @@ public:
         VecT lap = VecT::Zero();
         if (viscous || ecs_row) {
           const VecT ui = u[i];
-          v.for_each_neighbor(i, re, [&](std::size_t j, const VecT& d, T r) {
+          v.for_each_neighbor_filtered(i, re, [&](std::size_t j, const VecT& d, T r) {  // the whole list: skin entries
             if constexpr (Compensation::active) {
               n_sum += kernel_.w(r);
               rate_sum += kernel::dw_over_r(kernel_, r) * d.dot(u[j] - ui);  // the walls' true velocity

@@ -3,12 +3,14 @@
 // the particle kinds. A thin view, no ownership.
 #include "demps/core/box.hpp"
 #include "demps/core/types.hpp"
+#include "demps/mps/pair_filter_avx2.hpp"
 #include "demps/mps/particle_kind.hpp"
 #include "demps/neighbor/neighbor_list.hpp"
 
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace demps::mps {
@@ -36,6 +38,8 @@ struct PairView {
   /// Optional (nullptr = the whole list): list's rows cut to radius at these very positions. Visits with
   /// re <= in_range->radius read them; larger radii read the list.
   const InRangeRows<T>* in_range = nullptr;
+  /// Whether for_each_neighbor_filtered may use the AVX2 filter (false: the scalar visit always).
+  bool wide_simd = true;
 
   std::size_t size() const noexcept { return x.size(); }
   ParticleKind kind_of(std::size_t i) const noexcept { return static_cast<ParticleKind>(kind[i]); }
@@ -46,6 +50,28 @@ struct PairView {
   /// Fluid::min_initial_separation; DS keeps pairs apart during the run, nothing reports one that forms).
   template <class F>
   void for_each_neighbor(std::size_t i, T re, F&& f) const {
+    visit<true>(i, re, f);
+  }
+
+  /// for_each_neighbor for the passes over the whole list, whose rows carry the list's skin (a quarter of
+  /// the entries beyond re): the list's rows of 8 or more entries go through the AVX2 filter when the build
+  /// and the CPU have it (pair_filter_avx2.hpp; the same pairs, r_ij, |r_ij| and order as the scalar visit,
+  /// bit for bit), everything else through the scalar visit. Opt-in per pass, measured at paper scale
+  /// (benchmarks/README.md, "Session 20"): the prediction's pass (viscosity, n and Dn/Dt at r^k) is 13 %
+  /// faster with it. As the default visit it made the passes over cut rows (nothing to reject) 5-20 %
+  /// slower, since every caller carries a second copy of f and GCC inlined less; and the number-density
+  /// pass that keeps the cut rows was 5 % slower with it (each kept pair is handled twice).
+  template <class F>
+  void for_each_neighbor_filtered(std::size_t i, T re, F&& f) const {
+#if defined(DEMPS_PAIR_FILTER_AVX2)
+    if constexpr (D == 3 && std::is_same_v<T, double>) {
+      const bool cut = in_range && re <= in_range->radius;
+      if (wide_simd && !cut && list.count(static_cast<Index>(i)) >= 8 && neighbor::detail::cpu_has_avx2()) {
+        scan_wide(i, list.of(static_cast<Index>(i)), re, f);
+        return;
+      }
+    }
+#endif
     visit<true>(i, re, f);
   }
 
@@ -88,6 +114,26 @@ private:
         f(j);
     }
   }
+#if defined(DEMPS_PAIR_FILTER_AVX2)
+  // The row in chunks: the AVX2 filter packs a chunk's kept entries, then f sees them in order.
+  template <class F>
+  void scan_wide(std::size_t i, std::span<const Index> row, T re, F& f) const {
+    static_assert(sizeof(Vec<3, double>) == 3 * sizeof(double), "positions must be packed triples");
+    detail::PairFold fold;
+    for (int a = 0; a < 3; ++a) {
+      fold.periodic[a] = box.periodic(a);
+      fold.length[a] = box.length(a);
+    }
+    const double* xs = x.data()->data();
+    detail::PairChunk c;
+    const auto m = row.size();
+    for (std::size_t b = 0; b < m; b += std::size_t(detail::pair_chunk)) {
+      const int len = int(std::min(m - b, std::size_t(detail::pair_chunk)));
+      const int kept = detail::filter_pairs_avx2(xs, row.data() + b, len, xs + 3 * i, fold, re * re, c);
+      for (int k = 0; k < kept; ++k) f(std::size_t(c.j[k]), Vec<3, double>(c.dx[k], c.dy[k], c.dz[k]), c.r[k]);
+    }
+  }
+#endif
 };
 
 /// Fills an InRangeRows while a pass visits each row's pairs within `radius` (the pass's own radius: the
