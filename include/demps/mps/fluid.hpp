@@ -366,7 +366,8 @@ public:
         VecT lap = VecT::Zero();
         if (viscous || ecs_row) {
           const VecT ui = u[i];
-          v.for_each_neighbor_filtered(i, re, [&](std::size_t j, const VecT& d, T r) {  // the whole list: skin entries
+          // The whole list, skin and all: its rows are filtered four wide (pair_view.hpp).
+          v.for_each_neighbor_filtered(i, re, [&](std::size_t j, const VecT& d, T r) {
             if constexpr (Compensation::active) {
               n_sum += kernel_.w(r);
               rate_sum += kernel::dw_over_r(kernel_, r) * d.dot(u[j] - ui);  // the walls' true velocity
