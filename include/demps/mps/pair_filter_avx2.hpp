@@ -1,10 +1,10 @@
 #pragma once
 // The distance filter of PairView::for_each_neighbor_filtered, four entries at a time with AVX2 (3D,
-// double): gathers the neighbours' positions, takes the minimum image, the squared distance and the in-range test for a chunk of
-// a row, and packs the kept entries (index, r_ij, |r_ij|) into small arrays in the row's order. The
-// visiting pass then calls its function on the packed entries in a plain loop: the kernel arithmetic stays
-// generic and scalar, while the part that cost most (the distances of the list's skin entries and a branch
-// on each that mispredicts) goes four wide and branch-free.
+// double): gathers the neighbours' positions, takes the minimum image, the squared distance and the
+// in-range test for a chunk of a row, and packs the kept entries (index, r_ij, |r_ij|) into small arrays in
+// the row's order. The visiting pass then calls its function on the packed entries in a plain loop: the
+// kernel arithmetic stays generic and scalar, while the part that cost most (the distances of the list's
+// skin entries and a branch on each that mispredicts) goes four wide and branch-free.
 //
 // Bit for bit what the scalar visit computes: the same IEEE operations in the same order per lane (x_j -
 // x_i; the periodic fold as a blend of d - L where d > L/2 and d + L where d < -L/2; (dx dx + dy dy) + dz dz
