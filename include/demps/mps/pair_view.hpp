@@ -65,8 +65,8 @@ struct PairView {
   void for_each_neighbor_filtered(std::size_t i, T re, F&& f) const {
 #if defined(DEMPS_PAIR_FILTER_AVX2)
     if constexpr (D == 3 && std::is_same_v<T, double>) {
-      const bool cut = in_range && re <= in_range->radius;
-      if (wide_simd && !cut && list.count(static_cast<Index>(i)) >= 8 && neighbor::detail::cpu_has_avx2()) {
+      const bool wide = wide_simd && !reads_cut_rows(re) && list.count(static_cast<Index>(i)) >= 8;
+      if (wide && neighbor::detail::cpu_has_avx2()) {
         scan_wide(i, list.of(static_cast<Index>(i)), re, f);
         return;
       }
@@ -82,28 +82,25 @@ struct PairView {
   }
 
   /// How many entries a visit of row i with radius re scans: a bound on the pairs it can report.
-  std::size_t row_length(std::size_t i, T re) const noexcept {
-    const auto b = static_cast<std::size_t>(list.offsets[i]);
-    if (in_range && re <= in_range->radius) return static_cast<std::size_t>(in_range->end[i]) - b;
-    return static_cast<std::size_t>(list.offsets[i + 1]) - b;
-  }
+  std::size_t row_length(std::size_t i, T re) const noexcept { return row(i, re).size(); }
 
 private:
-  template <bool WithDistance, class F>
-  void visit(std::size_t i, T re, F& f) const {
-    if (in_range && re <= in_range->radius) {
-      const auto b = static_cast<std::size_t>(list.offsets[i]);
-      scan<WithDistance>(i, std::span<const Index>(in_range->indices.data() + b,
-                                                   static_cast<std::size_t>(in_range->end[i]) - b), re, f);
-    } else {
-      scan<WithDistance>(i, list.of(static_cast<Index>(i)), re, f);
-    }
+  bool reads_cut_rows(T re) const noexcept { return in_range && re <= in_range->radius; }
+  /// The entries a visit of row i with radius re scans: the cut row, or the list's row.
+  std::span<const Index> row(std::size_t i, T re) const noexcept {
+    if (!reads_cut_rows(re)) return list.of(static_cast<Index>(i));
+    const auto b = static_cast<std::size_t>(list.offsets[i]);
+    return std::span<const Index>(in_range->indices.data() + b, static_cast<std::size_t>(in_range->end[i]) - b);
   }
   template <bool WithDistance, class F>
-  [[gnu::always_inline]] inline void scan(std::size_t i, std::span<const Index> row, T re, F& f) const {
+  void visit(std::size_t i, T re, F& f) const {
+    scan<WithDistance>(i, row(i, re), re, f);
+  }
+  template <bool WithDistance, class F>
+  [[gnu::always_inline]] inline void scan(std::size_t i, std::span<const Index> entries, T re, F& f) const {
     const Vec<D, T> xi = x[i];
     const T re2 = re * re;
-    for (const Index jj : row) {
+    for (const Index jj : entries) {
       const auto j = static_cast<std::size_t>(jj);
       const Vec<D, T> d = box.nearest_image(x[j] - xi);  // positions are wrapped after every move
       const T r2 = d.squaredNorm();
@@ -117,7 +114,7 @@ private:
 #if defined(DEMPS_PAIR_FILTER_AVX2)
   // The row in chunks: the AVX2 filter packs a chunk's kept entries, then f sees them in order.
   template <class F>
-  void scan_wide(std::size_t i, std::span<const Index> row, T re, F& f) const {
+  void scan_wide(std::size_t i, std::span<const Index> entries, T re, F& f) const {
     static_assert(sizeof(Vec<3, double>) == 3 * sizeof(double), "positions must be packed triples");
     detail::PairFold fold;
     for (int a = 0; a < 3; ++a) {
@@ -126,10 +123,10 @@ private:
     }
     const double* xs = x.data()->data();
     detail::PairChunk c;
-    const auto m = row.size();
+    const auto m = entries.size();
     for (std::size_t b = 0; b < m; b += std::size_t(detail::pair_chunk)) {
       const int len = int(std::min(m - b, std::size_t(detail::pair_chunk)));
-      const int kept = detail::filter_pairs_avx2(xs, row.data() + b, len, xs + 3 * i, fold, re * re, c);
+      const int kept = detail::filter_pairs_avx2(xs, entries.data() + b, len, xs + 3 * i, fold, re * re, c);
       for (int k = 0; k < kept; ++k) f(std::size_t(c.j[k]), Vec<3, double>(c.dx[k], c.dy[k], c.dz[k]), c.r[k]);
     }
   }
