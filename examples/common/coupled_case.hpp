@@ -151,6 +151,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
   r.parameter("l0", double(s.fluid().params().l0))
       .parameter("re_over_l0", double(s.fluid().params().re_over_l0))
       .parameter("ppe_solver", std::string(Solver::Fluid::ppe_solver_name))
+      .parameter("ppe_tolerance", double(s.fluid().params().ppe.tolerance))
       .parameter("ppe_density", std::string(s.fluid().params().ppe_density == mps::PpeDensity::pair ? "pair" : "row"))
       .parameter("courant", double(s.fluid().courant()));
   if (s.fluid().params().ppe_density != mps::PpeDensity::pair) r.variant += " + row-density";

@@ -31,6 +31,7 @@ struct MpsFlags {
   double end_time = 1.0;
   std::string variant = "enhanced";
   std::string ppe = "cg-jacobi";  // or amg (enhanced only)
+  double ppe_tolerance = double(mps::PpeSolveParams<double>{}.tolerance);  // the library's default
   int threads = 0;
   bool vtk = false;
   double vtk_every = 0.05;
@@ -50,6 +51,7 @@ inline void add_mps_flags(io::CommandLine& cli, MpsFlags& f) {
   cli.add("--variant", f.variant, "fluid scheme").one_of({"standard", "standard-cm", "hl-hs-ecs", "hl-hs-ecs-ds", "enhanced"});
   cli.add("--ppe", f.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps; enhanced only)")
       .one_of({"cg-jacobi", "amg"});
+  add_ppe_tolerance_flag(cli, f.ppe_tolerance);
   cli.add("--threads", f.threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)").range(0, 1024);
   cli.add("--vtk", f.vtk, "write VTK particles (<out>/particles.pvd)");
   cli.add("--vtk-every", f.vtk_every, "simulated time between VTK frames [s]").greater_than(0.0);
@@ -102,6 +104,7 @@ typename Fluid::Params gravity_case_params(const MpsFlags& f, double g, double s
   p.surface.gamma = T(f.surface_gamma);
   p.source_relaxation = T(f.source_relaxation);
   p.wall_velocity = mps::wall_velocity_from_name(f.wall_velocity, "--wall-velocity");
+  p.ppe.tolerance = T(f.ppe_tolerance);
   validate_as_flags<Fluid>(p, {{"source_relaxation", "--source-relaxation"}});  // the fluid's own refusal, by flag
   return p;
 }
@@ -204,6 +207,7 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
   s.parameter("l0", f.l0).parameter("re_over_l0", double(fluid.params().re_over_l0)).parameter("end_time", f.end_time)
       .parameter("dt_max", double(fluid.params().dt_max)).parameter("courant", double(fluid.courant()))
       .parameter("ppe_solver", std::string(Fluid::ppe_solver_name))
+      .parameter("ppe_tolerance", double(fluid.params().ppe.tolerance))
       .parameter("source_relaxation", double(fluid.params().source_relaxation))
       .parameter("wall_velocity", mps::wall_velocity_name(fluid.params().wall_velocity));
   return s;

@@ -36,6 +36,7 @@ struct Options {
   double dem_dt_ratio = 50;  // collision time / DEM step (GrainsParameters::dt_ratio)
   double alpha_ds = mps::FluidParams<3, double>{}.alpha_ds;  // DS constant; Courant number 1 - alpha_ds (eq. 17)
   double courant = 0;                                         // 0: eq. (17)'s 1 - alpha_ds
+  double ppe_tolerance = mps::PpeSolveParams<double>{}.tolerance;  // the library's default
   double side_window_d = 1;  // height of eq. (24)'s counting window [d]
   double side_fraction = 0;  // visible share of a grain's disc for it to count in eq. (24); 0 = its centre shows
   int threads = 0;
@@ -85,6 +86,7 @@ void run(const Options& o) {
   fp.alpha_ds = o.alpha_ds;
   fp.courant = o.courant;
   fp.ppe_density = o.ppe_density == "pair" ? mps::PpeDensity::pair : mps::PpeDensity::row;
+  fp.ppe.tolerance = o.ppe_tolerance;
   fp.wall_velocity = mps::wall_velocity_from_name(o.wall_velocity, "--wall-velocity");
   // what the composed fluid refuses (alpha_DS without DS), before the pour, under the flag's name
   examples::validate_as_flags<Fluid>(fp, {{"alpha_ds", "--alpha-ds"}});
@@ -385,6 +387,7 @@ int main_impl(int argc, char** argv) {
   cli.add("--ppe", o.ppe, "PPE solver (amg: CG + smoothed-aggregation AMG kept across steps, enhanced only; "
           "auto: amg with --paper-scale and the enhanced variant, cg-jacobi otherwise)")
       .one_of({"auto", "cg-jacobi", "amg"});
+  examples::add_ppe_tolerance_flag(cli, o.ppe_tolerance);
   cli.add("--paper-scale", o.paper_scale, "the paper's size: 20 cm wide, ~98k grains, ~123k fluid particles");
   cli.add("--seed", o.seed, "random seed of the pour");
   cli.add("--lattice-bed", o.lattice_bed, "start the bed from a jittered lattice (settles fast; for large throughput runs)");

@@ -64,3 +64,24 @@ TEST_CASE("hydrostatic: summary.json carries the projection statistics of the co
     }
   }
 }
+
+TEST_CASE("hydrostatic --ppe-tolerance: the solver stops there, summary.json says so, and (0, 1) is enforced",
+          "[examples]") {
+  // examples/common/ppe_choice.hpp: the flag sets mps::PpeSolveParams::tolerance. A looser stop takes fewer
+  // iterations on the same tank (a flag that were not passed on would give the same count).
+  const fs::path d = fresh_dir("demps-hydrostatic-ppe-tolerance");
+  const std::string common = " --dim 2 --l0 0.02 --width 0.2 --depth 0.2 --threads 1 --end-time 0.05";
+  REQUIRE(run_example("hydrostatic", "--out " + d.string() + common, d / "default.log") == 0);
+  const std::string strict = text_of(d / "summary.json");
+  CHECK(summary_metric(strict, "ppe_tolerance") == 1e-8);
+  REQUIRE(run_example("hydrostatic", "--out " + d.string() + common + " --ppe-tolerance 1e-3", d / "loose.log") == 0);
+  const std::string loose = text_of(d / "summary.json");
+  CHECK(summary_metric(loose, "ppe_tolerance") == 1e-3);
+  CHECK(summary_metric(loose, "ppe_iterations_mean") < summary_metric(strict, "ppe_iterations_mean"));
+  CHECK(summary_metric(loose, "ppe_residual_max") <= 1e-3);
+  for (const std::string bad : {"0", "1", "-1e-6", "nan"}) {
+    INFO(bad);
+    CHECK(run_example("hydrostatic", "--out " + d.string() + common + " --ppe-tolerance " + bad, d / "bad.log") != 0);
+    CHECK(text_of(d / "bad.log").find("--ppe-tolerance") != std::string::npos);
+  }
+}

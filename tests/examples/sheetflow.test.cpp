@@ -78,3 +78,14 @@ TEST_CASE("sheetflow --alpha-ds and --courant: the fluid's step constants, refus
   CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --end-time 0.02 --courant 1.5", d / "bad.log") != 0);
   CHECK(text_of(d / "bad.log").find("--courant") != std::string::npos);
 }
+
+TEST_CASE("sheetflow --ppe-tolerance: reaches the fluid's PPE, refused outside (0, 1) before the pour",
+          "[examples][sheetflow]") {
+  const auto d = demps::test::fresh_dir("demps-sheetflow-ppe-tolerance");
+  const std::string tiny = " --length 8 --width 4 --bed 3 --water 2 --settle-time 0.02 --threads 1 --end-time 0.02";
+  REQUIRE(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --ppe-tolerance 1e-5", d / "run.log") == 0);
+  CHECK(demps::test::summary_metric(text_of(d / "summary.json"), "ppe_tolerance") == 1e-5);
+  CHECK(demps::test::run_example("sheetflow", "--out " + d.string() + tiny + " --ppe-tolerance 0", d / "bad.log") != 0);
+  CHECK(text_of(d / "bad.log").find("--ppe-tolerance") != std::string::npos);
+  CHECK(text_of(d / "bad.log").find("pouring the bed") == std::string::npos);
+}
