@@ -104,8 +104,10 @@ TEST_CASE("AMG reuse across steps: rebuild on schedule, keep converging with ref
       ppe_test::drift<3>(lattice, 0.03, 100 + static_cast<std::uint64_t>(step));
       const auto A = ppe_test::negated_laplacian<double>(lattice, k, 6.0 / (ref.lambda * ref.n0));
       const auto b = ppe_test::noisy_source<double>(static_cast<Index>(A.rows()), 50 + static_cast<std::uint64_t>(step));
+      const bool due = s.setup_due();  // what the fluid asks before it re-sorts (FluidParams::sort_every)
       s.compute(A);
       rebuilt.push_back(s.rebuilt());
+      CHECK(due == s.rebuilt());
       x.setZero(A.rows());
       const auto st = s.solve(b, x, {1e-8, 200});
       CHECK(st.converged);
@@ -121,9 +123,12 @@ TEST_CASE("AMG reuse across steps: rebuild on schedule, keep converging with ref
     CHECK(s.rebuilt());
     s.compute(B);
     CHECK_FALSE(s.rebuilt());
+    CHECK_FALSE(s.setup_due());
     s.invalidate();
+    CHECK(s.setup_due());
     s.compute(B);
     CHECK(s.rebuilt());
+    CHECK_FALSE(s.setup_due());
   }
 }
 
@@ -149,6 +154,7 @@ TEST_CASE("AMG rebuilds after a kept hierarchy needed many more iterations (reor
   const auto stale = s.solve(b, x, {1e-8, 500});
   CHECK(stale.converged);  // a mismatched hierarchy is still an SPD preconditioner: slower, never wrong
   CHECK(stale.iterations > 1.5 * fresh + 2);
+  CHECK(s.setup_due());  // the guard's rebuild is announced before the next compute
   s.compute(Ar);
   CHECK(s.rebuilt());
   x.setZero(n);

@@ -34,8 +34,14 @@ struct Tank {
     return s;
   }
 
-  Tank(T width, T water, T l0, T g = T(9.81))
-      : fluid(spec(width, water, l0, l0 * T(mps::default_re_over_l0<Fluid>)).domain(), params(l0, g)) {
+  /// The default parameters, as params() gives them.
+  struct Defaults {
+    void operator()(typename Fluid::Params&) const {}
+  };
+  /// tweak(p) may change the parameters params() gives before the fluid is made (e.g. sort_every).
+  template <class Tweak = Defaults>
+  Tank(T width, T water, T l0, T g = T(9.81), const Tweak& tweak = {})
+      : fluid(spec(width, water, l0, l0 * T(mps::default_re_over_l0<Fluid>)).domain(), tweaked(params(l0, g), tweak)) {
     auto s = spec(width, water, l0, l0 * T(mps::default_re_over_l0<Fluid>));
     scene::build_tank_walls(s, [&](const Vec<D, T>& x, mps::ParticleKind k) { fluid.add(x, k); });
     Vec<D, T> top = s.hi;
@@ -46,6 +52,12 @@ struct Tank {
     c[D - 1] = -l0 / 2;
     probe_id = mps::nearest_wall_id(fluid, c);
     rho_g_h = fluid.params().density * g * T(scene::cells_in(water, l0)) * l0;
+  }
+
+  template <class Tweak>
+  static typename Fluid::Params tweaked(typename Fluid::Params p, const Tweak& tweak) {
+    tweak(p);
+    return p;
   }
 
   T probe_pressure() const {

@@ -1,4 +1,4 @@
-// sort_by_cell moves every field of a particle storage together.
+// sort_by_cell moves every field of a particle storage together, and says whether it moved anything.
 #include <demps/core/particle_storage.hpp>
 #include <demps/neighbor/brute_force.hpp>
 #include <demps/neighbor/sort_by_cell.hpp>
@@ -29,7 +29,7 @@ TEMPLATE_TEST_CASE("sort_by_cell permutes every field with the same permutation"
   }
   const auto before = ps.template get<field::Position>();
   CellList<3, T> cells(box, T(0.1));
-  sort_by_cell(ps, cells);
+  CHECK(sort_by_cell(ps, cells));  // random order: particles moved
   REQUIRE(ps.size() == 1000);
   std::vector<std::int64_t> ids = ps.template get<field::Id>();
   std::sort(ids.begin(), ids.end());
@@ -46,8 +46,13 @@ TEMPLATE_TEST_CASE("sort_by_cell permutes every field with the same permutation"
   CHECK(moved);
   // Sorted storage is left as it is by a second sort.
   const auto ids_sorted = ps.template get<field::Id>();
-  sort_by_cell(ps, cells);
+  CHECK_FALSE(sort_by_cell(ps, cells));
   CHECK(ps.template get<field::Id>() == ids_sorted);
+  // One particle carried into another cell: the order changes again, and sort_by_cell says so.
+  auto& xm = ps.template get<field::Position>();
+  std::swap(xm.front(), xm.back());
+  CHECK(sort_by_cell(ps, cells));
+  CHECK_FALSE(sort_by_cell(ps, cells));
   // And the neighbour lists of the sorted storage match the oracle.
   const auto& xs = ps.template get<field::Position>();
   NeighborList a, b;

@@ -335,6 +335,7 @@ public:
     {
       ScopedTimer t(timings_.neighbor);
       if (needs_rebuild()) sort_and_build();
+      else if (sort_due() && sort_particles()) build_only();
     }
     const T dt = pick_dt();
     resize_scratch(N);
@@ -522,9 +523,27 @@ private:
   }
 
   void sort_and_build(bool all_rows = false) {
-    with_step_context([&] { neighbor::sort_by_cell(particles_, cells_); });
-    if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // rows are particles: reordered
+    sort_particles();
     build_only(all_rows);
+  }
+  /// Sorts the particles by cell; true when any moved (the list and a kept solver setup are then stale).
+  bool sort_particles() {
+    bool moved = false;
+    with_step_context([&] { moved = neighbor::sort_by_cell(particles_, cells_); });
+    if (moved) {
+      if constexpr (requires { solver_.invalidate(); }) solver_.invalidate();  // rows are particles: reordered
+    }
+    return moved;
+  }
+  /// The periodic re-sort of FluidParams::sort_every, at the start of a step whose list is still valid: when
+  /// the solver's kept setup is due anyway, or else on every sort_every-th step (a function of the step count,
+  /// so a restarted run sorts where the uninterrupted one did).
+  bool sort_due() const {
+    if (params_.sort_every <= 0) return false;
+    if constexpr (requires { solver_.setup_due(); })
+      return solver_.setup_due();
+    else
+      return step_ % params_.sort_every == 0;
   }
   void build_only(bool all_rows = false) {
     const auto& x = particles_.template get<demps::field::Position>();

@@ -56,6 +56,13 @@ struct FluidParams {
   T source_relaxation = T(1);  ///< omega of the standard source (source.hpp), (0, 1]; other sources need 1
   T dt_max = T(1e-3);       ///< upper bound on dt [s]
   T skin_over_l0 = T(0.3);  ///< neighbour-list skin (rebuild test: neighbor/verlet_skin.hpp)
+  /// Re-sort the particles by cell at the start of every sort_every-th step, besides the sorts at the list
+  /// rebuilds that fall at the start of a step (most rebuilds come after the prediction and do not sort).
+  /// A PPE solver that keeps a setup across steps (setup_due(): the AMG) is re-sorted when its setup is due
+  /// instead, which costs it no extra setup. 0 = only at those rebuilds. Unsorted particles make every list
+  /// build take the renumbering path and every pair pass gather from further away (docs/results/sheetflow.md,
+  /// "Session 21").
+  int sort_every = 10;
   FreeSurfaceParams<T> surface{};
   bool clamp_negative_pressure = true;  ///< p = max(p, 0) after the solve (free-surface flows cannot pull)
   T bulk_modulus = T(0);    ///< weak compressibility in the PPE [Pa]; 0 = incompressible
@@ -78,6 +85,7 @@ struct FluidParams {
     check::in_left_open("source_relaxation", source_relaxation, T(0), T(1));
     check::positive("dt_max", dt_max);
     check::in_closed("skin_over_l0", skin_over_l0, T(0), T(2));
+    if (sort_every < 0) throw InvalidParameter("sort_every", fmt::format("{}", sort_every), ">= 0 (0: never)");
     surface.validate();
     check::non_negative("bulk_modulus", bulk_modulus);
     validate_ppe(ppe);

@@ -5,20 +5,26 @@
 #include "demps/core/types.hpp"
 #include "demps/neighbor/cell_list.hpp"
 
+#include <algorithm>
 #include <concepts>
+#include <ranges>
 #include <span>
 
 namespace demps::neighbor {
 
 /// Sorts a ParticleStorage (which must hold field::Position) by cell: every field is permuted with the same
-/// permutation, so the particles stay whole. Positions are not wrapped (binning wraps a copy).
+/// permutation, so the particles stay whole. Positions are not wrapped (binning wraps a copy). Returns
+/// whether any particle moved; storage already in cell order is left untouched (no field is copied), so a
+/// caller can keep whatever it indexes by particle position (a neighbour list, a solver's setup).
 template <class Storage, int D, Scalar T>
   requires(Storage::template has<field::Position>() && Storage::dim == D &&
            std::same_as<typename Storage::scalar, T>)
-void sort_by_cell(Storage& storage, CellList<D, T>& cells) {
+bool sort_by_cell(Storage& storage, CellList<D, T>& cells) {
   const auto& x = storage.template get<field::Position>();
   const std::span<const Index> perm = cells.sort_order(std::span<const Vec<D, T>>(x.data(), x.size()));
+  if (std::ranges::equal(perm, std::views::iota(Index(0), Index(perm.size())))) return false;
   storage.permute(perm);
+  return true;
 }
 
 }  // namespace demps::neighbor

@@ -43,8 +43,7 @@ public:
     detail::check_square(A);
     A_ = &A;
     const auto& p = hierarchy_.params();
-    const bool rebuild = force_rebuild_ || !hierarchy_.built() || hierarchy_.rows() != A.rows() ||
-                         since_rebuild_ + 1 >= p.rebuild_every;
+    const bool rebuild = setup_due() || hierarchy_.rows() != A.rows();
     force_rebuild_ = false;
     hierarchy_.set_fine(A);
     if (rebuild) {
@@ -166,6 +165,12 @@ public:
 
   /// The next compute() rebuilds the hierarchy (call after reordering the unknowns).
   void invalidate() noexcept { force_rebuild_ = true; }
+  /// Whether the next compute() rebuilds the hierarchy in full whatever A is (its schedule, invalidate() or
+  /// the iteration guard; a matrix of another size forces one too). The fluid re-sorts its particles then
+  /// (FluidParams::sort_every): the reordering costs no extra setup.
+  bool setup_due() const noexcept {
+    return force_rebuild_ || !hierarchy_.built() || since_rebuild_ + 1 >= hierarchy_.params().rebuild_every;
+  }
 
   const amg::Hierarchy<HierarchyScalar>& hierarchy() const noexcept { return hierarchy_; }
   /// Whether the last compute() rebuilt the hierarchy (false: refreshed).
