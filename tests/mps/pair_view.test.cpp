@@ -64,6 +64,15 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
     vr.for_each_neighbor(i, re + T(0.2) * l0, [&](std::size_t j, const V&, T) { wide.push_back(j); });
     v.for_each_neighbor(i, re + T(0.2) * l0, [&](std::size_t j, const V&, T) { wide_plain.push_back(j); });
     CHECK(wide == wide_plain);
+    // for_each_neighbor_distance: the pairs and |r_ij| of the full visit, from the stored distances of a
+    // measured row, recomputed elsewhere (dummy rows, the plain view), to the last bit
+    std::vector<std::pair<std::size_t, T>> full, stored, plain;
+    vr.for_each_neighbor(i, re, [&](std::size_t j, const V&, T r) { full.emplace_back(j, r); });
+    vr.for_each_neighbor_distance(i, re, [&](std::size_t j, T r) { stored.emplace_back(j, r); });
+    v.for_each_neighbor_distance(i, re, [&](std::size_t j, T r) { plain.emplace_back(j, r); });
+    CHECK(stored == full);
+    CHECK(plain == full);
+    CHECK(bool(rows.measured[i]) == (L.kind[i] != std::uint8_t(mps::ParticleKind::Dummy)));
     // row_length: what a visit scans, so a bound on what it reports (the assembly sizes its stage by it)
     CHECK(vr.row_length(i, re) == got.size());
     CHECK(v.row_length(i, re) == all.size());

@@ -21,11 +21,16 @@ namespace demps::mps {
 /// list carries its skin, 0.3 l0 on re = 3.1 l0: a quarter of its entries lie outside re, and every pass
 /// over it pays their distance and a branch that mispredicts; the passes that share the positions of the
 /// filling pass read these rows instead (Fluid::step, between the number density at r* and the
-/// correction). Same pairs, same order, so bit-identical sums (tests/mps/pair_view.test.cpp).
+/// correction). Same pairs, same order, so bit-identical sums (tests/mps/pair_view.test.cpp). Beside each
+/// kept pair the filling pass stores |r_ij|, which the PPE assembly (it needs no direction) reads instead
+/// of gathering x_j and taking the root again (-7 % on that phase at paper scale; docs/results/sheetflow.md,
+/// "Session 21"); 8 bytes per list entry.
 template <Scalar T>
 struct InRangeRows {
   std::vector<Index> indices;  ///< sized like the list's indices; row i's pairs start at list.offsets[i]
   std::vector<Index> end;      ///< one past row i's last pair
+  std::vector<T> distance;     ///< |r_ij| of each kept pair, at the same place as its index
+  std::vector<std::uint8_t> measured;  ///< 1: the pass filled row i (distance holds it); 0: copied whole
   T radius = T(0);             ///< the pairs kept: 0 < |r_ij| < radius
 };
 
@@ -81,6 +86,22 @@ struct PairView {
     visit<false>(i, re, f);
   }
 
+  /// f(j, |r_ij|) over the same pairs as for_each_neighbor, in the same order: a measured cut row gives its
+  /// stored distances (the filling pass took them from these very positions, so the same bits), any other
+  /// row computes them.
+  template <class F>
+  void for_each_neighbor_distance(std::size_t i, T re, F&& f) const {
+    if (reads_cut_rows(re) && in_range->measured[i]) {
+      const auto b = static_cast<std::size_t>(list.offsets[i]), e = static_cast<std::size_t>(in_range->end[i]);
+      const Index* js = in_range->indices.data();
+      const T* rs = in_range->distance.data();
+      for (std::size_t k = b; k < e; ++k) f(static_cast<std::size_t>(js[k]), rs[k]);
+      return;
+    }
+    auto g = [&](std::size_t j, const Vec<D, T>&, T r) { f(j, r); };
+    visit<true>(i, re, g);
+  }
+
   /// How many entries a visit of row i with radius re scans: a bound on the pairs it can report.
   std::size_t row_length(std::size_t i, T re) const noexcept { return row(i, re).size(); }
 
@@ -134,14 +155,16 @@ private:
 };
 
 /// Fills an InRangeRows while a pass visits each row's pairs within `radius` (the pass's own radius: the
-/// rows then hold exactly the pairs it saw): `auto r = writer.row(i); ... r.keep(j) ...` in visiting order,
+/// rows then hold exactly the pairs it saw): `auto r = writer.row(i); ... r.keep(j, |r_ij|) ...` in visiting order,
 /// the row closes when r goes out of scope. Rows the pass does not visit are copied whole (copy_row).
 template <Scalar T>
 class InRangeWriter {
 public:
   InRangeWriter(const neighbor::NeighborList& list, InRangeRows<T>& rows, T radius) : list_(list), rows_(rows) {
     rows_.indices.resize(list.indices.size());
+    rows_.distance.resize(list.indices.size());
     rows_.end.resize(list.particles());
+    rows_.measured.assign(list.particles(), 0);
     rows_.radius = radius;
   }
   void copy_row(std::size_t i) const noexcept {
@@ -149,24 +172,30 @@ public:
     std::copy(list_.indices.begin() + std::ptrdiff_t(b), list_.indices.begin() + std::ptrdiff_t(e),
               rows_.indices.begin() + std::ptrdiff_t(b));
     rows_.end[i] = list_.offsets[i + 1];
+    rows_.measured[i] = 0;
   }
   class Row {
   public:
-    Row(Index* first, Index& end, Index start) : at_(first), first_(first), end_(end), start_(start) {}
+    Row(Index* first, T* r, Index& end, Index start) : at_(first), r_(r), first_(first), end_(end), start_(start) {}
     Row(const Row&) = delete;
     Row& operator=(const Row&) = delete;
     ~Row() { end_ = start_ + static_cast<Index>(at_ - first_); }
-    void keep(std::size_t j) noexcept { *at_++ = static_cast<Index>(j); }
+    void keep(std::size_t j, T r) noexcept {
+      *r_++ = r;
+      *at_++ = static_cast<Index>(j);
+    }
 
   private:
     Index* at_;
+    T* r_;
     Index* const first_;
     Index& end_;
     const Index start_;
   };
   Row row(std::size_t i) const noexcept {
     const Index start = list_.offsets[i];
-    return Row(rows_.indices.data() + start, rows_.end[i], start);
+    rows_.measured[i] = 1;
+    return Row(rows_.indices.data() + start, rows_.distance.data() + start, rows_.end[i], start);
   }
 
 private:
@@ -185,7 +214,7 @@ void for_each_neighbor_keeping(const PairView<D, T>& v, const InRangeWriter<T>* 
   auto row = writer->row(i);
   v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
     f(j, d, r);
-    row.keep(j);
+    row.keep(j, r);
   });
 }
 

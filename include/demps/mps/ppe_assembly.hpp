@@ -145,7 +145,7 @@ void assemble_ppe(const K& k, const Lap& lap, const PairView<D, T>& v, std::span
       std::size_t diag_pos = SIZE_MAX;
       const T inv_rho_i = pair ? sys.inv_rho[i] : T(0);
       T diag = (pair ? T(1) : rho[i]) * inv_bulk_modulus / (dt * dt);
-      v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>&, T rr) {
+      v.for_each_neighbor_distance(i, re, [&](std::size_t j, T rr) {
         const Index cj = sys.column[j];
         if (cj == PpeSystem<T>::dummy_column) return;
         const T c = lap.coefficient(k, rr);
