@@ -223,20 +223,6 @@ TEST_CASE("the fluid's rebuilt neighbour list leaves dummy rows empty and keeps 
   CHECK(rows_checked > 100);
 }
 
-namespace {
-/// A sloshing, swirling start: particles cross the skin (list rebuilds), join and leave the surface.
-template <class Tank>
-void stir(Tank& tank) {
-  auto& fs = tank.fluid.particles();
-  const auto& x = fs.template get<field::Position>();
-  auto& u = fs.template get<field::Velocity>();
-  const auto& kind = fs.template get<mps::field::Kind>();
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid))
-      u[i] = Vec<3, double>(0.4 * std::sin(31 * x[i][2]), 0.3 * std::cos(17 * x[i][0]), 0.1 * std::sin(23 * x[i][1]));
-}
-}  // namespace
-
 TEST_CASE("the walls' kept pairs give the walls' velocity of the current list after rebuilds", "[mps][fluid]") {
   // extrapolate_wall_velocity keeps each thread's (fluid, wall) pairs from one list build to the next.
   // After steps with rebuilds, the walls' velocities must still be -sum_f w u_f / sum_f w over the fluid
@@ -244,7 +230,7 @@ TEST_CASE("the walls' kept pairs give the walls' velocity of the current list af
   using F = mps::EnhancedFluid<3, double>;
   const double l0 = 0.02;
   test::Tank<F> tank(8 * l0, 5 * l0, l0, 9.81);
-  stir(tank);
+  test::stir(tank, Vec<3, double>(0.4, 0.3, 0.1));
   for (int k = 0; k < 30; ++k) tank.fluid.step();
   REQUIRE(tank.fluid.list_builds() > 3);
   // The velocities the next prediction extrapolates from are this state's; step once more and compare

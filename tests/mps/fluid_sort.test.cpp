@@ -20,13 +20,7 @@ constexpr double l0 = 0.02;
 struct StirredTank : test::Tank<F> {
   explicit StirredTank(int sort_every)
       : test::Tank<F>(8 * l0, 5 * l0, l0, 9.81, [&](F::Params& p) { p.sort_every = sort_every; }) {
-    auto& fs = fluid.particles();
-    const auto& x = fs.template get<field::Position>();
-    auto& u = fs.template get<field::Velocity>();
-    const auto& kind = fs.template get<mps::field::Kind>();
-    for (std::size_t i = 0; i < x.size(); ++i)
-      if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid))
-        u[i] = Vec<3, double>(0.6 * std::sin(31 * x[i][2]), 0.5 * std::cos(17 * x[i][0]), 0.2 * std::sin(23 * x[i][1]));
+    test::stir(*this, Vec<3, double>(0.6, 0.5, 0.2));
   }
 };
 

@@ -1,8 +1,10 @@
 #pragma once
-// Test helper (not a test): a fluid at rest in a tank, and its bottom-centre wall pressure.
+// Test helper (not a test): a fluid at rest in a tank, its bottom-centre wall pressure, and a stirred start.
 #include <demps/mps/probe.hpp>
 #include <demps/mps/variants.hpp>
 #include <demps/scene/tank.hpp>
+
+#include <cmath>
 
 namespace demps::test {
 
@@ -68,5 +70,19 @@ struct Tank {
     return std::numeric_limits<T>::quiet_NaN();
   }
 };
+
+/// A sloshing, swirling start in a 3D tank: fluid particle i gets u = (a_x sin(31 z), a_y cos(17 x),
+/// a_z sin(23 y)), so particles cross the skin (list rebuilds) and cells, and join and leave the surface.
+template <class Tank>
+void stir(Tank& tank, const Vec<3, double>& amplitude) {
+  auto& fs = tank.fluid.particles();
+  const auto& x = fs.template get<field::Position>();
+  auto& u = fs.template get<field::Velocity>();
+  const auto& kind = fs.template get<mps::field::Kind>();
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (kind[i] == std::uint8_t(mps::ParticleKind::Fluid))
+      u[i] = Vec<3, double>(amplitude[0] * std::sin(31 * x[i][2]), amplitude[1] * std::cos(17 * x[i][0]),
+                            amplitude[2] * std::sin(23 * x[i][1]));
+}
 
 }  // namespace demps::test
