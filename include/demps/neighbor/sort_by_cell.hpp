@@ -5,9 +5,8 @@
 #include "demps/core/types.hpp"
 #include "demps/neighbor/cell_list.hpp"
 
-#include <algorithm>
 #include <concepts>
-#include <ranges>
+#include <cstddef>
 #include <span>
 
 namespace demps::neighbor {
@@ -22,7 +21,9 @@ template <class Storage, int D, Scalar T>
 bool sort_by_cell(Storage& storage, CellList<D, T>& cells) {
   const auto& x = storage.template get<field::Position>();
   const std::span<const Index> perm = cells.sort_order(std::span<const Vec<D, T>>(x.data(), x.size()));
-  if (std::ranges::equal(perm, std::views::iota(Index(0), Index(perm.size())))) return false;
+  bool identity = true;
+  for (std::size_t i = 0; i < perm.size() && identity; ++i) identity = perm[i] == static_cast<Index>(i);
+  if (identity) return false;
   storage.permute(perm);
   return true;
 }
