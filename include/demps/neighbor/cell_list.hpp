@@ -63,6 +63,9 @@ public:
     bin(x);
     return std::span<const Index>(perm_.data(), perm_.size());
   }
+  /// Whether the last sort_order or build found the positions already in cell order (its permutation is
+  /// the identity: the build's fast path).
+  bool in_cell_order() const noexcept { return identity_; }
 
   /// Neighbours with |box.minimum_image(x[j]-x[i])| < cutoff (strict), j != i: see pair_criterion.hpp for
   /// the exact criterion, which this reproduces pair for pair. Rows are sorted ascending.

@@ -6,7 +6,6 @@
 #include "demps/neighbor/cell_list.hpp"
 
 #include <concepts>
-#include <cstddef>
 #include <span>
 
 namespace demps::neighbor {
@@ -21,9 +20,7 @@ template <class Storage, int D, Scalar T>
 bool sort_by_cell(Storage& storage, CellList<D, T>& cells) {
   const auto& x = storage.template get<field::Position>();
   const std::span<const Index> perm = cells.sort_order(std::span<const Vec<D, T>>(x.data(), x.size()));
-  bool identity = true;
-  for (std::size_t i = 0; i < perm.size() && identity; ++i) identity = perm[i] == static_cast<Index>(i);
-  if (identity) return false;
+  if (cells.in_cell_order()) return false;
   storage.permute(perm);
   return true;
 }
