@@ -92,10 +92,9 @@ struct PairView {
   template <class F>
   void for_each_neighbor_distance(std::size_t i, T re, F&& f) const {
     if (reads_cut_rows(re) && in_range->measured[i]) {
-      const auto b = static_cast<std::size_t>(list.offsets[i]), e = static_cast<std::size_t>(in_range->end[i]);
-      const Index* js = in_range->indices.data();
-      const T* rs = in_range->distance.data();
-      for (std::size_t k = b; k < e; ++k) f(static_cast<std::size_t>(js[k]), rs[k]);
+      const auto entries = row(i, re);
+      const T* r = in_range->distance.data() + list.offsets[i];  // beside the row's indices
+      for (std::size_t k = 0; k < entries.size(); ++k) f(static_cast<std::size_t>(entries[k]), r[k]);
       return;
     }
     auto g = [&](std::size_t j, const Vec<D, T>&, T r) { f(j, r); };
