@@ -246,7 +246,17 @@ void run(const Options& o) {
     }
     last_sample = t;
   };
+  // The first coupled step pays one-time costs: the DEM's set-up (the initial overlaps relaxed), the first
+  // touch of the fluid's cut rows, PPE matrix and projection buffers, the first AMG setup. At paper scale
+  // that is 12 s, against 0.5 s for a later step (docs/results/sheetflow.md, "Session 22"), so the
+  // projection's costs per step are taken from the steps after it.
+  CoupledTimings first_step;
+  double first_dem_steps = 0;
   solver.run_until(o.end_time, [&](const Solver& sv) {
+    if (double(sv.steps()) == steps_before + 1) {
+      first_step = sv.timings();
+      first_dem_steps = double(sv.grains().steps()) - dem_steps_before;
+    }
     if (double(sv.time()) >= next_sample) {
       ScopedTimer t(output_seconds);
       sample(sv);
@@ -291,9 +301,14 @@ void run(const Options& o) {
   const double projection_dt = dt_from_window ? window_dt : mean_dt;
   const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps()) - dem_steps_before;
   const auto& ct = solver.timings();
-  const double fluid_cost = ct.fluid / std::max(steps * fluid_total, 1.0);
-  const double dem_cost = ct.dem / std::max(dem_steps * double(n_grains), 1.0);
-  const double coupling_cost = ct.coupling / std::max(steps * fluid_total, 1.0);
+  // costs per step after the first (the whole run's if it made one step)
+  const bool skip_first = steps > 1;
+  const double cost_steps = skip_first ? steps - 1 : steps, cost_dem_steps = skip_first ? dem_steps - first_dem_steps : dem_steps;
+  const CoupledTimings cost{skip_first ? ct.coupling - first_step.coupling : ct.coupling,
+                            skip_first ? ct.fluid - first_step.fluid : ct.fluid, skip_first ? ct.dem - first_step.dem : ct.dem};
+  const double fluid_cost = cost.fluid / std::max(cost_steps * fluid_total, 1.0);
+  const double dem_cost = cost.dem / std::max(cost_dem_steps * double(n_grains), 1.0);
+  const double coupling_cost = cost.coupling / std::max(cost_steps * fluid_total, 1.0);
   const double paper_fluid = 123462.0 * fluid_total / double(std::max<std::size_t>(n_fluid, 1)), paper_grains = 98318;
   const double paper_steps = 30.0 / projection_dt, paper_substeps = dem_steps / std::max(steps, 1.0);
   const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
@@ -318,7 +333,9 @@ void run(const Options& o) {
       .metric("particle_steps_per_s", (fluid_total + double(n_grains)) * steps / wall_s)
       .metric("dt_mean", mean_dt)
       .metric("dt_mean_window", window_dt)
-      .metric("projected_paper_scale_30s_hours", projected / 3600);
+      .metric("projected_paper_scale_30s_hours", projected / 3600)
+      .metric("first_step_seconds", first_step.coupling + first_step.fluid + first_step.dem)
+      .metric("fluid_coupling_seconds_per_step", (cost.fluid + cost.coupling) / std::max(cost_steps, 1.0));
   sum.parameter("slope_deg", o.slope).parameter("d", o.d).parameter("s", o.s).parameter("length", c.length)
       .parameter("width", c.width).parameter("water_depth", c.water).parameter("end_time", o.end_time)
       .parameter("sample_start", sample_start).parameter("stiffness", o.stiffness).parameter("alpha_ds", double(fluid.params().alpha_ds))

@@ -2,7 +2,8 @@
 // samples of the profiles' window, the same ones timeseries.csv lists (the means agree), and each verdict is
 // one of steady, drifting or neither; the projection's dt is the window's, from its first and last sample.
 // --alpha-ds and --courant reach the fluid (the summary echoes the fluid's own values), and --alpha-ds is
-// refused where it would be ignored.
+// refused where it would be ignored. The projection's costs per step leave out the first step (its one-time
+// costs are accounted for apart).
 #include "example_support.hpp"
 
 #include <catch2/catch.hpp>
@@ -54,6 +55,14 @@ TEST_CASE("sheetflow: the grains' and the water's steady tests average the profi
     CHECK(summary_metric(s, who + "_drift_half_width") > 0);
   }
   CHECK(text_of(d / "run.log").find("; water ") != std::string::npos);  // the closing line names both verdicts
+
+  // the projection's costs per step leave the first step out: what it took and what the others took
+  // account for no more than the loop's wall time, and each is a time that was spent
+  const double first_step = summary_metric(s, "first_step_seconds");
+  const double per_step = summary_metric(s, "fluid_coupling_seconds_per_step");
+  CHECK(first_step > 0);
+  CHECK(per_step > 0);
+  CHECK(first_step + (summary_metric(s, "steps") - 1) * per_step <= summary_metric(s, "wall_seconds"));
 }
 
 TEST_CASE("sheetflow --alpha-ds and --courant: the fluid's step constants, refused out of range or without DS",
