@@ -1,6 +1,8 @@
 // PairView over InRangeRows (pair_view.hpp): the rows a number-density pass keeps are exactly the list's
 // pairs within re, in the list's order, and every pass that reads them gives bit for bit what it gives on
-// the whole list; a larger radius, or a row the pass did not measure, falls back to the list.
+// the whole list; a larger radius, or a row the pass did not measure, falls back to the list. The near part
+// of each row (InRangeRows::near_radius) holds the row's pairs within that radius, which the dynamic
+// stabilisation's visit reads.
 #include "lattice_fixture.hpp"
 
 #include <demps/kernel.hpp>
@@ -13,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <tuple>
 
 using namespace demps;
 
@@ -37,6 +40,8 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
   const auto v = L.view();
   std::vector<T> n(N), rate(N), n2(N), rate2(N);
   mps::InRangeRows<T> rows;
+  const mps::DynamicStabilization<D, T> ds(mps::StabilizationParams<T>{T(0.8), l0});
+  rows.near_radius = T(1.05) * ds.visit_radius();  // as the fluid sets it
   mps::number_density_and_rate(k, v, std::span<const V>(u), std::span<T>(n), std::span<T>(rate), &rows);
   mps::number_density_and_rate(k, v, std::span<const V>(u), std::span<T>(n2), std::span<T>(rate2));
   CHECK(n == n2);  // keeping the pairs does not change the pass
@@ -45,7 +50,7 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
 
   auto vr = L.view();
   vr.in_range = &rows;
-  std::size_t kept = 0, listed = 0;
+  std::size_t kept = 0, listed = 0, near_kept = 0;
   for (std::size_t i = 0; i < N; ++i) {
     std::vector<std::size_t> want, got, all;
     for (const Index j : L.list.of(Index(i))) all.push_back(std::size_t(j));
@@ -73,6 +78,23 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
     CHECK(stored == full);
     CHECK(plain == full);
     CHECK(bool(rows.measured[i]) == (L.kind[i] != std::uint8_t(mps::ParticleKind::Dummy)));
+    // the near part of a measured row: the cut row's pairs within near_radius, in order; and the near
+    // visit gives the plain visit's pairs, r_ij and |r_ij| to the last bit, from it or (a radius it does
+    // not cover, a row not measured) from the row
+    if (rows.measured[i]) {
+      std::vector<std::size_t> near_want, near_got;
+      for (const auto& [j, r] : full)
+        if (r < rows.near_radius) near_want.push_back(j);
+      for (auto q = b; q < std::size_t(rows.near_end[i]); ++q) near_got.push_back(std::size_t(rows.near_indices[q]));
+      CHECK(near_got == near_want);
+      near_kept += near_got.size();
+    }
+    for (const T radius : {ds.visit_radius(), rows.near_radius * T(1.1)}) {
+      std::vector<std::tuple<std::size_t, V, T>> near, near_plain;
+      vr.for_each_neighbor_near(i, radius, [&](std::size_t j, const V& d, T r) { near.emplace_back(j, d, r); });
+      v.for_each_neighbor(i, radius, [&](std::size_t j, const V& d, T r) { near_plain.emplace_back(j, d, r); });
+      CHECK(near == near_plain);
+    }
     // row_length: what a visit scans, so a bound on what it reports (the assembly sizes its stage by it)
     CHECK(vr.row_length(i, re) == got.size());
     CHECK(v.row_length(i, re) == all.size());
@@ -80,6 +102,8 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
   }
   CHECK(double(kept) < 0.85 * double(listed));  // the skin's pairs are gone
   CHECK(double(kept) > 0.5 * double(listed));
+  CHECK(near_kept > 0);  // the near parts: a small share of the cut rows (1.68 l0 against 3.1 l0)
+  CHECK(double(near_kept) < (D == 2 ? 0.4 : 0.2) * double(kept));
 
   // Every pass that reads the rows gives what it gives on the list, to the last bit.
   std::vector<T> p(N), src(N), rho(N, T(1000));
@@ -106,7 +130,6 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
   CHECK(std::equal(a.A.innerIndexPtr(), a.A.innerIndexPtr() + a.A.nonZeros(), a2.A.innerIndexPtr()));
   CHECK(a.b == a2.b);
 
-  const mps::DynamicStabilization<D, T> ds(mps::StabilizationParams<T>{T(0.8), l0});
   std::vector<V> du(N), du2(N);
   ds.correction(v, std::span<const V>(u), std::span<const T>(rho), T(2e-3), std::span<V>(du));
   ds.correction(vr, std::span<const V>(u), std::span<const T>(rho), T(2e-3), std::span<V>(du2));

@@ -105,6 +105,10 @@ public:
     if (params.surface.gamma > T(0)) surface_.gamma = params.surface.gamma;
     if (params.surface.asymmetry_below > T(0)) surface_.asymmetry_below = params.surface.asymmetry_below;
     courant_ = params.courant != T(0) ? params.courant : (Stabilization::active ? T(1) - params.alpha_ds : T(0.2));
+    // The number-density pass at r* also keeps the pairs the stabilisation visits (InRangeRows::near_radius),
+    // 5 % beyond its radius, so that they hold every pair its own r^2 test keeps, whatever the rounding.
+    if constexpr (requires(const Stabilization& s) { s.visit_radius(); })
+      in_range_.near_radius = T(1.05) * stabilization_.visit_radius();
   }
 
   /// A human-readable name of the composed scheme, e.g. "Wendland+HL+HS+ECS+GC+DS".

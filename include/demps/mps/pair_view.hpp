@@ -32,6 +32,13 @@ struct InRangeRows {
   std::vector<T> distance;     ///< |r_ij| of each kept pair, at the same place as its index
   std::vector<std::uint8_t> measured;  ///< 1: the pass filled row i (distance holds it); 0: copied whole
   T radius = T(0);             ///< the pairs kept: 0 < |r_ij| < radius
+  /// Optional, set by the owner before the filling pass (0 = none): each measured row also keeps, in
+  /// near_indices from list.offsets[i] to near_end[i], its pairs with |r_ij| < near_radius, in the same
+  /// order. The dynamic stabilisation's visit (PairView::for_each_neighbor_near) reads these ~18 entries
+  /// instead of the ~125 of the cut row.
+  T near_radius = T(0);
+  std::vector<Index> near_indices;
+  std::vector<Index> near_end;
 };
 
 template <int D, Scalar T>
@@ -68,16 +75,28 @@ struct PairView {
   /// pass that keeps the cut rows was 5 % slower with it (each kept pair is handled twice).
   template <class F>
   void for_each_neighbor_filtered(std::size_t i, T re, F&& f) const {
-#if defined(DEMPS_PAIR_FILTER_AVX2)
-    if constexpr (D == 3 && std::is_same_v<T, double>) {
-      const bool wide = wide_simd && !reads_cut_rows(re) && list.count(static_cast<Index>(i)) >= 8;
-      if (wide && neighbor::detail::cpu_has_avx2()) {
-        scan_wide(i, list.of(static_cast<Index>(i)), re, f);
-        return;
-      }
+    if (reads_cut_rows(re))
+      visit<true>(i, re, f);
+    else
+      visit_filtered(i, re, f);
+  }
+
+  /// for_each_neighbor for passes whose radius keeps a small part of every row they read, cut rows
+  /// included: the dynamic stabilisation looks for pairs within 2 d_ij = 1.6 l0 in rows cut to re = 3.1 l0,
+  /// and keeps about one entry in seven. The AVX2 filter as in for_each_neighbor_filtered, on any row (the
+  /// same pairs, r_ij, |r_ij| and order as the scalar visit, bit for bit).
+  /// A measured row whose near part covers the radius (InRangeRows::near_radius > radius) is read from
+  /// the near part only: it holds every pair of the row within near_radius, in order, so the visit's own
+  /// test keeps the same pairs.
+  template <class F>
+  void for_each_neighbor_near(std::size_t i, T radius, F&& f) const {
+    if (in_range && in_range->near_radius > radius && in_range->measured[i]) {
+      const auto b = static_cast<std::size_t>(list.offsets[i]);
+      scan<true>(i, std::span<const Index>(in_range->near_indices.data() + b, static_cast<std::size_t>(in_range->near_end[i]) - b),
+                 radius, f);
+      return;
     }
-#endif
-    visit<true>(i, re, f);
+    visit_filtered(i, radius, f);
   }
 
   /// The same pairs as for_each_neighbor, for passes that need no distance: f(j) only, no square root.
@@ -115,6 +134,20 @@ private:
   template <bool WithDistance, class F>
   void visit(std::size_t i, T re, F& f) const {
     scan<WithDistance>(i, row(i, re), re, f);
+  }
+  // row(i, re) through the AVX2 filter where the build, the CPU and the row's length allow it.
+  template <class F>
+  void visit_filtered(std::size_t i, T re, F& f) const {
+#if defined(DEMPS_PAIR_FILTER_AVX2)
+    if constexpr (D == 3 && std::is_same_v<T, double>) {
+      const auto entries = row(i, re);
+      if (wide_simd && entries.size() >= 8 && neighbor::detail::cpu_has_avx2()) {
+        scan_wide(i, entries, re, f);
+        return;
+      }
+    }
+#endif
+    visit<true>(i, re, f);
   }
   template <bool WithDistance, class F>
   [[gnu::always_inline]] inline void scan(std::size_t i, std::span<const Index> entries, T re, F& f) const {
@@ -165,6 +198,10 @@ public:
     rows_.end.resize(list.particles());
     rows_.measured.assign(list.particles(), 0);
     rows_.radius = radius;
+    if (rows_.near_radius > T(0)) {
+      rows_.near_indices.resize(list.indices.size());
+      rows_.near_end.resize(list.particles());
+    }
   }
   void copy_row(std::size_t i) const noexcept {
     const auto b = static_cast<std::size_t>(list_.offsets[i]), e = static_cast<std::size_t>(list_.offsets[i + 1]);
@@ -175,13 +212,21 @@ public:
   }
   class Row {
   public:
-    Row(Index* first, T* r, Index& end, Index start) : at_(first), r_(r), first_(first), end_(end), start_(start) {}
+    Row(InRangeRows<T>& rows, std::size_t i, Index start)
+        : at_(rows.indices.data() + start), r_(rows.distance.data() + start), first_(at_), end_(rows.end[i]),
+          start_(start), near_radius_(rows.near_radius),
+          near_at_(near_radius_ > T(0) ? rows.near_indices.data() + start : nullptr), near_first_(near_at_),
+          near_end_(near_radius_ > T(0) ? &rows.near_end[i] : nullptr) {}
     Row(const Row&) = delete;
     Row& operator=(const Row&) = delete;
-    ~Row() { end_ = start_ + static_cast<Index>(at_ - first_); }
+    ~Row() {
+      end_ = start_ + static_cast<Index>(at_ - first_);
+      if (near_end_) *near_end_ = start_ + static_cast<Index>(near_at_ - near_first_);
+    }
     void keep(std::size_t j, T r) noexcept {
       *r_++ = r;
       *at_++ = static_cast<Index>(j);
+      if (r < near_radius_) *near_at_++ = static_cast<Index>(j);  // near_radius_ = 0: never
     }
 
   private:
@@ -190,11 +235,14 @@ public:
     Index* const first_;
     Index& end_;
     const Index start_;
+    const T near_radius_;
+    Index* near_at_;
+    Index* const near_first_;
+    Index* const near_end_;
   };
   Row row(std::size_t i) const noexcept {
-    const Index start = list_.offsets[i];
     rows_.measured[i] = 1;
-    return Row(rows_.indices.data() + start, rows_.distance.data() + start, rows_.end[i], start);
+    return Row(rows_, i, list_.offsets[i]);
   }
 
 private:

@@ -61,6 +61,10 @@ public:
   }
   T alpha() const noexcept { return alpha_; }
   T d_ij() const noexcept { return dij_; }
+  /// The radius of the pairs correction() visits (PairView::for_each_neighbor_near): 2 d_ij. A pair farther
+  /// apart would have to close 0.8 l0 in one step (alpha_DS = 0.8), twice what eq. (17)'s Courant number
+  /// lets two particles approach.
+  T visit_radius() const noexcept { return dij_ * T(2); }
 
   /// du_i for fluid particles (zero elsewhere). u is the velocity that will still move the particles from
   /// the positions of v this step: the end-of-step separation is r_ij + dt u_ij. (The fluid calls this
@@ -77,7 +81,8 @@ public:
       du[i].setZero();
       if (v.kind_of(i) != ParticleKind::Fluid) continue;
       Vec<D, T> acc = Vec<D, T>::Zero();
-      v.for_each_neighbor(i, dij_ * T(2), [&](std::size_t j, const Vec<D, T>& d, T r) {
+      // most of a row lies beyond 2 d_ij: the near rows, or the filtered visit (pair_view.hpp)
+      v.for_each_neighbor_near(i, visit_radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
         const Vec<D, T> rs = d + dt * (u[j] - u[i]);  // separation at the end of the step
         if (!(rs.squaredNorm() < d2)) return;          // eq. (16): zero beyond d_ij
         const Vec<D, T> e = d / r;
