@@ -83,14 +83,14 @@ struct PairView {
 
   /// for_each_neighbor for passes whose radius keeps a small part of every row they read, cut rows
   /// included: the dynamic stabilisation looks for pairs within 2 d_ij = 1.6 l0 in rows cut to re = 3.1 l0,
-  /// and keeps about one entry in seven. The AVX2 filter as in for_each_neighbor_filtered, on any row (the
-  /// same pairs, r_ij, |r_ij| and order as the scalar visit, bit for bit).
-  /// A measured row whose near part covers the radius (InRangeRows::near_radius > radius) is read from
-  /// the near part only: it holds every pair of the row within near_radius, in order, so the visit's own
-  /// test keeps the same pairs.
+  /// and keeps about one entry in seven. A measured row whose near part covers the radius
+  /// (InRangeRows::near_radius > radius) is read from the near part only: it holds every pair of the row
+  /// within near_radius, in order, so the visit's own test keeps the same pairs. Any other row goes
+  /// through the AVX2 filter as in for_each_neighbor_filtered, cut or not. Either way the same pairs, r_ij,
+  /// |r_ij| and order as the scalar visit, bit for bit.
   template <class F>
   void for_each_neighbor_near(std::size_t i, T radius, F&& f) const {
-    if (in_range && in_range->near_radius > radius && in_range->measured[i]) {
+    if (in_range && in_range->near_radius > radius && in_range->near_end.size() == size() && in_range->measured[i]) {
       const auto b = static_cast<std::size_t>(list.offsets[i]);
       scan<true>(i, std::span<const Index>(in_range->near_indices.data() + b, static_cast<std::size_t>(in_range->near_end[i]) - b),
                  radius, f);
