@@ -77,6 +77,18 @@ TEMPLATE_TEST_CASE_SIG("in-range rows: the list's pairs within re, in order, and
     v.for_each_neighbor_distance(i, re, [&](std::size_t j, T r) { plain.emplace_back(j, r); });
     CHECK(stored == full);
     CHECK(plain == full);
+    // for_each_neighbor_stored: the pairs, r_ij and |r_ij| of the full visit, bit for bit; and a radius
+    // below the rows' (the stored path would have to drop pairs) visits like the plain view
+    for (const T radius : {re, T(0.8) * re}) {
+      std::vector<std::tuple<std::size_t, V, T>> with_stored, without;
+      vr.for_each_neighbor_stored(i, radius, [&](std::size_t j, const V& d, T r) { with_stored.emplace_back(j, d, r); });
+      v.for_each_neighbor(i, radius, [&](std::size_t j, const V& d, T r) { without.emplace_back(j, d, r); });
+      CHECK(with_stored == without);
+      std::vector<std::pair<std::size_t, T>> dist, dist_plain;
+      vr.for_each_neighbor_distance(i, radius, [&](std::size_t j, T r) { dist.emplace_back(j, r); });
+      v.for_each_neighbor_distance(i, radius, [&](std::size_t j, T r) { dist_plain.emplace_back(j, r); });
+      CHECK(dist == dist_plain);
+    }
     CHECK(bool(rows.measured[i]) == (L.kind[i] != std::uint8_t(mps::ParticleKind::Dummy)));
     // the near part of a measured row: the cut row's pairs within near_radius, in order; and the near
     // visit gives the plain visit's pairs, r_ij and |r_ij| to the last bit, from it or (a radius it does

@@ -82,7 +82,7 @@ PairSums<D, T> pair_sums(const K& k, const PairView<D, T>& v, std::span<const T>
   PairSums<D, T> s;
   s.p_i = s.p_min = p[i];
   if constexpr (Moment) s.inner = !surface[i];
-  v.for_each_neighbor(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
+  v.for_each_neighbor_stored(i, k.radius(), [&](std::size_t j, const Vec<D, T>& d, T r) {
     if (!carries_pressure(v.kind_of(j))) return;
     const T c = k.w(r) / (r * r);
     s.dp += ((p[j] - s.p_i) * c) * d;

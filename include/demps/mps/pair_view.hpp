@@ -110,7 +110,7 @@ struct PairView {
   /// row computes them.
   template <class F>
   void for_each_neighbor_distance(std::size_t i, T re, F&& f) const {
-    if (reads_cut_rows(re) && in_range->measured[i]) {
+    if (reads_stored(i, re)) {
       const auto entries = row(i, re);
       const T* r = in_range->distance.data() + list.offsets[i];  // beside the row's indices
       for (std::size_t k = 0; k < entries.size(); ++k) f(static_cast<std::size_t>(entries[k]), r[k]);
@@ -120,11 +120,34 @@ struct PairView {
     visit<true>(i, re, g);
   }
 
+  /// for_each_neighbor, f(j, r_ij, |r_ij|), with |r_ij| from the stored distances of a measured cut row
+  /// (the filling pass took them from these very positions, so the same bits) and no root or range test;
+  /// any other row as for_each_neighbor. For the gradient, which needs r_ij and |r_ij| of every pair.
+  template <class F>
+  void for_each_neighbor_stored(std::size_t i, T re, F&& f) const {
+    if (reads_stored(i, re)) {
+      const auto entries = row(i, re);
+      const T* r = in_range->distance.data() + list.offsets[i];
+      const Vec<D, T> xi = x[i];
+      for (std::size_t k = 0; k < entries.size(); ++k) {
+        const auto j = static_cast<std::size_t>(entries[k]);
+        f(j, Vec<D, T>(box.nearest_image(x[j] - xi)), r[k]);
+      }
+      return;
+    }
+    visit<true>(i, re, f);
+  }
+
   /// How many entries a visit of row i with radius re scans: a bound on the pairs it can report.
   std::size_t row_length(std::size_t i, T re) const noexcept { return row(i, re).size(); }
 
 private:
   bool reads_cut_rows(T re) const noexcept { return in_range && re <= in_range->radius; }
+  // Row i's stored distances answer a visit of radius re: the row was measured, at the very radius (a
+  // smaller one would still have to drop the pairs between the two).
+  bool reads_stored(std::size_t i, T re) const noexcept {
+    return in_range && re == in_range->radius && in_range->measured[i];
+  }
   /// The entries a visit of row i with radius re scans: the cut row, or the list's row.
   std::span<const Index> row(std::size_t i, T re) const noexcept {
     if (!reads_cut_rows(re)) return list.of(static_cast<Index>(i));
