@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
   // The same passes on the list cut to re by a number-density pass (InRangeRows, what Fluid::step does
   // at r*): the skin's pairs, a quarter of each row here, are no longer visited.
   mps::InRangeRows<T> in_range;
+  in_range.near_radius = T(1.05) * ds.visit_radius();  // as Fluid sets it: DS reads each row's near part
   row("number density + rate, keeping rows", [&] {
     mps::number_density_and_rate(k, v, std::span<const V>(u), std::span<T>(nd), std::span<T>(rate), &in_range);
   });
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
   vr.in_range = &in_range;
   row("number density, rows cut to re", [&] { mps::number_density(k, vr, std::span<T>(nd)); });
   row("gradient, GCmin, rows cut to re", [&] { gcm.gradient(k, vr, ps, ss, std::span<V>(out)); });
-  row("DS, rows cut to re", [&] { ds.correction(vr, std::span<const V>(u), std::span<const T>(rho), T(1e-3), std::span<V>(out)); });
+  row("DS, near rows", [&] { ds.correction(vr, std::span<const V>(u), std::span<const T>(rho), T(1e-3), std::span<V>(out)); });
   row("PPE assembly (HL), rows cut to re", [&] {
     mps::assemble_ppe(k, hl, vr, ss, std::span<const T>(src), std::span<const T>(rho), ps, T(1e-3), T(0), sys);
   });
