@@ -22,9 +22,10 @@ namespace demps::mps {
 /// over it pays their distance and a branch that mispredicts; the passes that share the positions of the
 /// filling pass read these rows instead (Fluid::step, between the number density at r* and the
 /// correction). Same pairs, same order, so bit-identical sums (tests/mps/pair_view.test.cpp). Beside each
-/// kept pair the filling pass stores |r_ij|, which the PPE assembly (it needs no direction) reads instead
-/// of gathering x_j and taking the root again (-7 % on that phase at paper scale; docs/results/sheetflow.md,
-/// "Session 21"); 8 bytes per list entry.
+/// kept pair the filling pass stores |r_ij|, 8 bytes per list entry: the PPE assembly (it needs no
+/// direction) reads it instead of gathering x_j and taking the root again (-7 % on that phase at paper
+/// scale), and the GC gradients instead of the root and the range test (1.87x on that pass;
+/// docs/results/sheetflow.md, "Session 21" and "Session 22").
 template <Scalar T>
 struct InRangeRows {
   std::vector<Index> indices;  ///< sized like the list's indices; row i's pairs start at list.offsets[i]
@@ -105,9 +106,9 @@ struct PairView {
     visit<false>(i, re, f);
   }
 
-  /// f(j, |r_ij|) over the same pairs as for_each_neighbor, in the same order: a measured cut row gives its
-  /// stored distances (the filling pass took them from these very positions, so the same bits), any other
-  /// row computes them.
+  /// f(j, |r_ij|) over the same pairs as for_each_neighbor, in the same order: a measured cut row visited at
+  /// the rows' own radius gives its stored distances (the filling pass took them from these very positions,
+  /// so the same bits); any other row, or radius, computes them.
   template <class F>
   void for_each_neighbor_distance(std::size_t i, T re, F&& f) const {
     if (reads_stored(i, re)) {
