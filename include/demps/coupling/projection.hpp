@@ -11,6 +11,7 @@
 // whose fraction would exceed 1 is scaled back to 1 (counted in `clipped`).
 #include "demps/core/box.hpp"
 #include "demps/core/errors.hpp"
+#include "demps/core/parallel.hpp"
 #include "demps/core/types.hpp"
 #include "demps/coupling/grain_bins.hpp"
 #include "demps/coupling/overlap.hpp"
@@ -30,6 +31,13 @@ struct OverlapList {
   std::vector<T> fraction;     ///< phi_i = sum_s V_is / l0^D, per fluid particle (eq. 3)
   std::size_t clipped = 0;     ///< fluid particles whose fraction was scaled back to 1
   std::size_t entries() const noexcept { return grain.size(); }
+  /// Per thread, the entries of its block of rows before they are copied into place (build_overlaps);
+  /// kept so that their capacity is reused from step to step.
+  struct Stage {
+    std::vector<Index> grain;
+    std::vector<T> volume;
+  };
+  std::vector<Stage> stage;
 };
 
 /// Builds the overlap list of the fluid particles at xf (only those with take[i] != 0) with the grains at
@@ -67,33 +75,43 @@ void build_overlaps(const Box<D, T>& box, std::span<const Vec<D, T>> xf, std::sp
       if (d < rg[s] + rf) emit(s, lens_volume<D, T>(rg[s], rf, d));
     });
   };
-  // pass 1: row lengths
+  // One pass over the candidates: each thread stages the entries of its block of rows in row order, then
+  // copies them into place once the offsets are known. The same entries, in the same order, on any thread
+  // count (a count pass followed by a fill pass computed every lens volume twice).
+  out.stage.resize(std::size_t(parallel::max_threads()));
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
+#pragma omp parallel
 #endif
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = std::size_t(ii);
-    Index c = 0;
-    if (take[i]) visit(i, [&](std::size_t, T v) { c += v > T(0) ? 1 : 0; });
-    out.offsets[i + 1] = c;
-  }
-  for (std::size_t i = 0; i < nf; ++i) out.offsets[i + 1] += out.offsets[i];
-  out.grain.resize(std::size_t(out.offsets[nf]));
-  out.volume.resize(std::size_t(out.offsets[nf]));
-  // pass 2: the entries
+  {
+    const auto [lo, hi] = parallel::block_of(n, parallel::thread_id(), parallel::team_size());
+    auto& st = out.stage[std::size_t(parallel::thread_id())];
+    st.grain.clear();
+    st.volume.clear();
+    for (std::ptrdiff_t ii = lo; ii < hi; ++ii) {
+      const auto i = std::size_t(ii);
+      const std::size_t first = st.grain.size();
+      if (take[i])
+        visit(i, [&](std::size_t s, T v) {
+          if (!(v > T(0))) return;
+          st.grain.push_back(Index(s));
+          st.volume.push_back(v);
+        });
+      out.offsets[i + 1] = static_cast<Index>(st.grain.size() - first);
+    }
 #if defined(_OPENMP)
-#pragma omp parallel for schedule(static)
+#pragma omp barrier
+#pragma omp single
 #endif
-  for (std::ptrdiff_t ii = 0; ii < n; ++ii) {
-    const auto i = std::size_t(ii);
-    auto k = std::size_t(out.offsets[i]);
-    if (take[i])
-      visit(i, [&](std::size_t s, T v) {
-        if (!(v > T(0))) return;
-        out.grain[k] = Index(s);
-        out.volume[k] = v;
-        ++k;
-      });
+    {
+      for (std::size_t i = 0; i < nf; ++i) out.offsets[i + 1] += out.offsets[i];
+      out.grain.resize(std::size_t(out.offsets[nf]));
+      out.volume.resize(std::size_t(out.offsets[nf]));
+    }  // (implicit barrier)
+    if (lo < hi) {
+      const auto at = static_cast<std::ptrdiff_t>(out.offsets[std::size_t(lo)]);
+      std::copy(st.grain.begin(), st.grain.end(), out.grain.begin() + at);
+      std::copy(st.volume.begin(), st.volume.end(), out.volume.begin() + at);
+    }
   }
   if (conserve_volume) {  // every grain projects exactly its own volume
     std::vector<T> sum(xg.size(), T(0));
