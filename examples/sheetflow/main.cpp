@@ -302,10 +302,15 @@ void run(const Options& o) {
   const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps()) - dem_steps_before;
   const auto& ct = solver.timings();
   // costs per step after the first (the whole run's if it made one step)
-  const bool skip_first = steps > 1;
-  const double cost_steps = skip_first ? steps - 1 : steps, cost_dem_steps = skip_first ? dem_steps - first_dem_steps : dem_steps;
-  const CoupledTimings cost{skip_first ? ct.coupling - first_step.coupling : ct.coupling,
-                            skip_first ? ct.fluid - first_step.fluid : ct.fluid, skip_first ? ct.dem - first_step.dem : ct.dem};
+  CoupledTimings cost = ct;
+  double cost_steps = steps, cost_dem_steps = dem_steps;
+  if (steps > 1) {
+    cost.coupling -= first_step.coupling;
+    cost.fluid -= first_step.fluid;
+    cost.dem -= first_step.dem;
+    cost_steps -= 1;
+    cost_dem_steps -= first_dem_steps;
+  }
   const double fluid_cost = cost.fluid / std::max(cost_steps * fluid_total, 1.0);
   const double dem_cost = cost.dem / std::max(cost_dem_steps * double(n_grains), 1.0);
   const double coupling_cost = cost.coupling / std::max(cost_steps * fluid_total, 1.0);
