@@ -3,7 +3,9 @@
 # grains + ~123k fluid particles + walls, ~280k particles), on 1 and 2 threads, from short runs of the
 # example. Prints particle-steps/s and the breakdown (neighbour, prediction, PPE assembly, PPE, correction,
 # projection, DEM, output) and the projected wall time of the paper-scale 30 s run; writes a CSV. The
-# paper-scale case runs with its default PPE solver (AMG) and again with CG+Jacobi (paper-cg).
+# paper-scale case runs with its default PPE solver (AMG) and again with CG+Jacobi (paper-cg), both on the
+# quick lattice bed, and once on the example's own poured bed (paper-poured: the paper's fluid count and a
+# settled bed's DEM contacts; its pour takes ~3 min on two threads; docs/results/sheetflow.md, "Session 23").
 #   benchmarks/coupled_sheetflow.sh [build-dir] [out-dir]
 # Run it on an idle machine. OMP_WAIT_POLICY defaults to active (spinning waits): on the idle machine the
 # default channel runs 1.3x faster than with passive, while the paper-scale steps are within the spread
@@ -25,13 +27,14 @@ for t in $threads; do
   run default $t --end-time 0.3 --sample-start 10
   run paper $t --paper-scale --lattice-bed --end-time 0.01 --settle-time 0.05 --sample-start 10
   run paper-cg $t --paper-scale --lattice-bed --end-time 0.01 --settle-time 0.05 --sample-start 10 --ppe cg-jacobi
+  run paper-poured $t --paper-scale --end-time 0.01 --sample-start 10
 done
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]
 keys = ["neighbor", "prediction", "ppe_assembly", "ppe", "correction", "projection", "dem", "output"]
 rows = []
-for name in ("default", "paper", "paper-cg"):
+for name in ("default", "paper", "paper-cg", "paper-poured"):
     for t in (1, 2):
         path = os.path.join(out, f"{name}-t{t}", "summary.json")
         if not os.path.exists(path):
