@@ -3,6 +3,8 @@
 // of steps on two identical tanks; medians of the per-step wall time. The difference must be within noise
 // (issue 6: a scene pays only for what it composes).
 //   bench_coupled_overhead [--steps N] [--blocks N] [--threads N]
+#include "bench_support.hpp"
+
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
 #include <demps/io/cli.hpp>
@@ -44,10 +46,7 @@ void fill(AddFn&& add) {
   scene::build_tank_walls(s, [&](const V& x, mps::ParticleKind k) { add(x, k); });
   scene::build_fluid_block(V::Zero().eval(), V(0.4, 0.2), 0.005, [&](const V& x) { add(x, mps::ParticleKind::Fluid); });
 }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -6,6 +6,7 @@
 // with the hierarchy rebuilt every k steps.
 //   bench_ppe [--n NX,NY,NZ] [--re 2.1,3.1] [--threads 1,2] [--kernel ko|wendland] [--steps K] [--drift D]
 //             [--reuse-only | --no-reuse | --interleaved-only]
+#include "bench_support.hpp"
 #include "ppe_matrix.hpp"
 
 #include <demps/core/parallel.hpp>
@@ -23,7 +24,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,18 +32,8 @@ using namespace demps::mps;
 
 namespace {
 
-std::vector<double> parse_list(const char* s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using bench::median;
+using bench::parse_list;
 
 struct Options {
   std::array<int, 3> count{50, 50, 49};

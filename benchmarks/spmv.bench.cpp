@@ -7,6 +7,7 @@
 // products and the matrix bytes (values + column indices) streamed per second: whether the product is bound
 // by memory bandwidth or by the latency of the row sum's additions.
 //   bench_spmv [--n N] [--threads LIST]      (N^3 rows; default 57: 182k, the paper-scale channel's ~185k)
+#include "bench_support.hpp"
 #include "ppe_matrix.hpp"
 
 #include <demps/core/parallel.hpp>
@@ -58,8 +59,7 @@ double median_product_seconds(const Csr<S>& A, RowDot&& row_dot) {
     });
     t.push_back(clock.seconds());
   }
-  std::nth_element(t.begin(), t.begin() + 7, t.end());
-  return t[7];
+  return bench::median(t);
 }
 
 template <class S>
@@ -89,12 +89,7 @@ int main(int argc, char** argv) {
       n = std::atoi(argv[++a]);
     } else if (flag == "--threads") {
       threads.clear();
-      const std::string list = argv[++a];
-      for (std::size_t at = 0; at < list.size();) {
-        const std::size_t comma = std::min(list.find(',', at), list.size());
-        threads.push_back(std::atoi(list.substr(at, comma - at).c_str()));
-        at = comma + 1;
-      }
+      for (double t : bench::parse_list(argv[++a])) threads.push_back(static_cast<int>(t));
       if (threads.empty() || *std::min_element(threads.begin(), threads.end()) < 1) {
         fmt::print(stderr, "--threads needs a list of counts >= 1\n");
         return 2;
