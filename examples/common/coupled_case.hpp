@@ -4,6 +4,7 @@
 #include "common/checkpointing.hpp"
 #include "common/ppe_choice.hpp"
 #include "common/pressure_projection_metrics.hpp"
+#include "common/run_span.hpp"
 
 #include <demps/coupling.hpp>
 #include <demps/dem.hpp>
@@ -121,15 +122,15 @@ private:
 /// DEM, projection, output), PPE statistics, DEM step ratio; with the volume-fraction coupling, its
 /// hindrance (a hindered drag is a scheme of its own in the plots: " + di-felice" on the variant).
 template <class Solver>
-io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, double wall, double output_seconds) {
+io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, const RunSpan& run, double output_seconds) {
   io::RunSummary r;
   r.case_name = case_name;
   r.variant = Solver::variant();
   r.dim = Solver::dim;
   r.particles = std::int64_t(s.fluid().particles().size() + s.grains().size());
-  r.steps = s.steps();
+  r.steps = run.steps;
   r.threads = parallel::max_threads();
-  r.wall_seconds = wall;
+  r.wall_seconds = run.wall_seconds;
   const auto& f = s.fluid().timings();
   const auto& g = s.grains().timings();
   r.time_breakdown = {{"neighbor", f.neighbor},         {"prediction", f.prediction},
@@ -144,7 +145,7 @@ io::RunSummary coupled_summary(const std::string& case_name, const Solver& s, do
       .metric("ppe_failures", double(ppe.failures))
       .metric("fluid_particles", double(s.fluid().particles().size()))
       .metric("grains", double(s.grains().size()))
-      .metric("dem_steps", double(s.grains().steps()))
+      .metric("dem_steps", double(run.dem_steps))
       .metric("fluid_list_builds", double(s.fluid().list_builds()));
   add_ppe_setup_metric(r, s.fluid());
   add_pressure_projection_metrics(r, s.fluid().pressure_projection_stats());

@@ -5,6 +5,7 @@
 #include "common/keep_on_failure.hpp"
 #include "common/ppe_choice.hpp"
 #include "common/pressure_projection_metrics.hpp"
+#include "common/run_span.hpp"
 #include "common/validate_as_flags.hpp"
 
 #include <demps/core/parallel.hpp>
@@ -131,9 +132,10 @@ void write_fluid_vtk(io::VtuSeries& series, const Fluid& fluid) {
 
 /// Drives a fluid to end_time with progress, optional VTK every vtk_every, checkpoints, and a callback after
 /// each step. With --restart the fluid's state (scene included) comes from the checkpoint and the VTK series
-/// continues after the frames written before the restart time.
+/// continues after the frames written before the restart time. Returns the wall time and the steps since the
+/// start or the restart.
 template <class Fluid, class After>
-double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&& after) {
+RunSpan run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&& after) {
   Checkpointer checkpoints(f.checkpoint);
   const bool restarted = restart_if_asked(f.checkpoint, fluid);
   std::optional<io::VtuSeries> series;
@@ -143,7 +145,7 @@ double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&
   po.end_time = f.end_time;
   po.quiet = f.quiet;
   io::ProgressLine progress(po);
-  Stopwatch wall;
+  const RunClock clock(fluid);
   double next_frame = restarted ? first_multiple_from(double(fluid.time()), f.vtk_every) : 0.0;
   auto frame = [&] {
     if (series && fluid.time() >= next_frame - 1e-12) {
@@ -163,13 +165,13 @@ double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&
   });
   checkpoints.finish(fluid, output_seconds);
   progress.finish();
-  return wall.seconds();
+  return clock.span(fluid);
 }
 
 /// run_fluid, and keep() (write the time series gathered so far) when a NumericalFailure stops the run
 /// (common/keep_on_failure.hpp): a run that goes bad keeps its series up to the last good step.
 template <class Fluid, class After, class Keep>
-double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&& after, Keep&& keep) {
+RunSpan run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&& after, Keep&& keep) {
   return keep_on_failure([&] { return run_fluid(fluid, f, output_seconds, std::forward<After>(after)); },
                          [&] {
                            ScopedTimer t(output_seconds);
@@ -179,7 +181,7 @@ double run_fluid(Fluid& fluid, const MpsFlags& f, double& output_seconds, After&
 
 /// The summary every MPS example writes: identity, timing breakdown, PPE statistics.
 template <class Fluid>
-io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, const MpsFlags& f, double wall,
+io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, const MpsFlags& f, const RunSpan& run,
                            double output_seconds) {
   io::RunSummary s;
   s.case_name = case_name;
@@ -188,9 +190,9 @@ io::RunSummary mps_summary(const std::string& case_name, const Fluid& fluid, con
   if (fluid.params().source_relaxation != 1) s.variant += fmt::format("(omega={})", double(fluid.params().source_relaxation));
   s.dim = Fluid::dim;
   s.particles = static_cast<std::int64_t>(fluid.particles().size());
-  s.steps = fluid.steps();
+  s.steps = run.steps;
   s.threads = parallel::max_threads();
-  s.wall_seconds = wall;
+  s.wall_seconds = run.wall_seconds;
   const auto& t = fluid.timings();
   s.time_breakdown = {{"neighbor", t.neighbor},         {"prediction", t.prediction}, {"ppe_assembly", t.ppe_assembly},
                       {"ppe", t.ppe_solve},             {"correction", t.correction}, {"health", t.health},

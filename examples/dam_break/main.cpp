@@ -116,7 +116,7 @@ void run(const Case& c) {
     }
     table.write(out / "probes.csv");
   };
-  const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
+  const auto run = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
     const auto& x = fl.particles().template get<field::Position>();
     const auto& kind = fl.particles().template get<mps::field::Kind>();
     double xf = 0;
@@ -145,7 +145,7 @@ void run(const Case& c) {
     ScopedTimer t(output_seconds);
     write_series();
   }
-  auto s = examples::mps_summary("dam_break", fluid, c.f, wall, output_seconds);
+  auto s = examples::mps_summary("dam_break", fluid, c.f, run, output_seconds);
   s.metric("front_rmse", rmse).metric("front_points_compared", double(used));
   s.metric("front_Z_final", Z_front.empty() ? 0.0 : Z_front.back());
   s.parameter("tank_length", c.tank_length).parameter("column_width", c.column_width)

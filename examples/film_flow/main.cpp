@@ -89,7 +89,7 @@ void run(const Case& c) {
     io::CsvTable::from_columns({"t", "u_mean", "u_mean_exact", "dt"}, t_series, mean_series, exact_series, dt_series)
         .write(std::filesystem::path(c.f.out) / "mean_velocity.csv");
   };
-  const double wall = examples::run_fluid(fluid, f, output_seconds, [&](const Fluid& fl) {
+  const auto run = examples::run_fluid(fluid, f, output_seconds, [&](const Fluid& fl) {
     const double t = double(fl.time());
     if (t < next_sample - 1e-12) return;
     next_sample += c.sample_every;
@@ -148,7 +148,7 @@ void run(const Case& c) {
         .write(std::filesystem::path(c.f.out) / "profiles.csv");
   }
   const double ratio = window_mean / window_exact;
-  auto s = examples::mps_summary("film_flow", fluid, f, wall, output_seconds);
+  auto s = examples::mps_summary("film_flow", fluid, f, run, output_seconds);
   s.metric("mean_velocity_over_exact", ratio)
       .metric("mean_velocity_rel_error", std::abs(ratio - 1))
       .metric("profile_rel_error", std::sqrt(profile_sq / double(rows)) / u_top)

@@ -83,7 +83,7 @@ void run(const Options& o) {
   const double band_lo = o.band_lo_d * o.d, band_hi = o.band_hi_d * o.d;
   std::vector<double> ts, ws, counts, tops;
   double output_seconds = 0;
-  Stopwatch wall;
+  const examples::RunClock clock(solver);
   fluid.initialize();
   solver.run_until(T(o.settle_time), [&](const Solver& s) {
     vtk.maybe_write(s, output_seconds);
@@ -123,7 +123,7 @@ void run(const Options& o) {
   };
   examples::keep_on_failure([&] { solver.run_until(T(o.settle_time + o.end_time), after_step); }, write_series);
   progress.finish();
-  const double wall_s = wall.seconds();
+  const auto run = clock.span(solver);
 
   // window mean, and its drift: the change between the window's halves relative to the mean (a deposit
   // rising into the band, or an unsteady suspension, shows as a large drift)
@@ -146,7 +146,7 @@ void run(const Options& o) {
   const double n_rowe = coupling::rowe_exponent(std::abs(w_ref) * o.d / o.nu);
   const double w_rz = coupling::richardson_zaki(std::abs(w_ref), o.concentration, n_rowe);
   write_series();
-  auto sum = examples::coupled_summary("hindered_settling", solver, wall_s, output_seconds);
+  auto sum = examples::coupled_summary("hindered_settling", solver, run, output_seconds);
   sum.metric("settling_velocity", w_mean)
       .metric("reference_single", std::abs(w_ref))
       .metric("rowe_exponent", n_rowe)

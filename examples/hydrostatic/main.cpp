@@ -84,7 +84,7 @@ void run(const Case& c) {
                                u_series, face_series)
         .write(std::filesystem::path(c.f.out) / "probes.csv");
   };
-  const double wall = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
+  const auto run = examples::run_fluid(fluid, c.f, output_seconds, [&](const Fluid& fl) {
     if (double(fl.time()) >= c.f.end_time / 2) line.sample(fl);
     if (c.rest_imbalance_at > 0 && !imbalance && double(fl.time()) >= c.rest_imbalance_at) imbalance = mps::rest_imbalance(fl);
     const auto& id = fl.particles().template get<field::Id>();
@@ -143,7 +143,7 @@ void run(const Case& c) {
                                count, rms, along, fluctuation)
         .write(std::filesystem::path(c.f.out) / "rest_imbalance.csv");
   }
-  auto s = examples::mps_summary("hydrostatic", fluid, c.f, wall, output_seconds);
+  auto s = examples::mps_summary("hydrostatic", fluid, c.f, run, output_seconds);
   if (imbalance) s.metric("rest_imbalance_rms_over_g", double(imbalance->rms));
   s.metric("bottom_pressure_rel_error", std::abs(mean - 1.0))
       .metric("bottom_pressure_over_rho_g_H", mean)

@@ -105,7 +105,7 @@ void run(const Options& o) {
   io::ProgressLine progress(po);
   std::vector<double> ts, zs, ws;
   double output_seconds = 0, max_disp = 0, max_disp_from_fluid = 0;
-  Stopwatch wall;
+  const examples::RunClock clock(solver);
   if (!restarted) solver.fluid().initialize();
   release_if_due(solver);
   vtk.maybe_write(solver, output_seconds);
@@ -139,13 +139,13 @@ void run(const Options& o) {
   examples::keep_on_failure([&] { solver.run_until(T(o.settle_time + o.end_time), after_step); }, write_trajectory);
   checkpoints.finish(solver, output_seconds);
   progress.finish();
-  const double wall_s = wall.seconds();
+  const auto run = clock.span(solver);
 
   // the settled speed: mean over 40-80 % of the fall from the release height to one diameter above the floor
   const auto settled = coupling::settled_speed<double>(zs, ws, release[2], o.d);
   const double terminal = settled.speed, drift = settled.drift;
   write_trajectory();
-  auto sum = examples::coupled_summary("settling", solver, wall_s, output_seconds);
+  auto sum = examples::coupled_summary("settling", solver, run, output_seconds);
   sum.metric("terminal_velocity", terminal)
       .metric("reference_velocity", std::abs(w_ref))
       .metric("terminal_velocity_rel_error", w_ref != 0 ? terminal / std::abs(w_ref) - 1 : terminal)

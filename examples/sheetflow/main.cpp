@@ -182,7 +182,6 @@ void run(const Options& o) {
     for (std::size_t i = 0; i < n_grains; ++i)
       last_collisions[std::size_t(gs.template get<dem::field::Id>()[i])] = gs.template get<dem::field::Collisions>()[i];
   }
-  const double steps_before = double(solver.steps()), dem_steps_before = double(grains.steps());
   std::vector<V> gravity_force(n_grains);
   const double t0 = double(solver.time());
   double last_sample = t0, next_sample = restart ? examples::first_multiple_from(t0, o.sample_every) : 0.0;
@@ -200,7 +199,7 @@ void run(const Options& o) {
   po.end_time = o.end_time;
   po.quiet = o.quiet;
   io::ProgressLine progress(po);
-  Stopwatch wall;
+  const examples::RunClock clock(solver);  // after the restart: this invocation's steps and wall time
   if (!restart) solver.fluid().initialize();
   vtk.maybe_write(solver, output_seconds);
   auto sample = [&](const Solver& sv) {
@@ -253,9 +252,9 @@ void run(const Options& o) {
   CoupledTimings first_step;
   double first_dem_steps = 0;
   solver.run_until(o.end_time, [&](const Solver& sv) {
-    if (double(sv.steps()) == steps_before + 1) {
+    if (long(sv.steps()) == clock.steps_at_start() + 1) {
       first_step = sv.timings();
-      first_dem_steps = double(sv.grains().steps()) - dem_steps_before;
+      first_dem_steps = double(long(sv.grains().steps()) - clock.dem_steps_at_start());
     }
     if (double(sv.time()) >= next_sample) {
       ScopedTimer t(output_seconds);
@@ -270,7 +269,7 @@ void run(const Options& o) {
   });
   checkpoints.finish(state, output_seconds);
   progress.finish();
-  const double wall_s = wall.seconds();
+  const auto run = clock.span(solver);
 
   const std::filesystem::path out(o.out);
   {
@@ -293,13 +292,13 @@ void run(const Options& o) {
   // holds steps (developed flow), else the run's. A first-order estimate, and a low one: the paper's
   // wider and deeper channel runs faster and takes smaller steps (docs/results/sheetflow.md, "Session 14").
   // (a restarted run's timings cover only the steps since the restart)
-  const double steps = double(solver.steps()) - steps_before;
+  const double steps = double(run.steps);
   const double mean_dt = (double(solver.time()) - t0) / std::max(steps, 1.0);
   const double window_dt = window_steps1 > window_steps0 ? (window_t1 - window_t0) / (window_steps1 - window_steps0)
                                                          : std::numeric_limits<double>::quiet_NaN();
   const bool dt_from_window = std::isfinite(window_dt);
   const double projection_dt = dt_from_window ? window_dt : mean_dt;
-  const double fluid_total = double(fluid.particles().size()), dem_steps = double(grains.steps()) - dem_steps_before;
+  const double fluid_total = double(fluid.particles().size()), dem_steps = double(run.dem_steps);
   const auto& ct = solver.timings();
   // costs per step after the first (the whole run's if it made one step)
   CoupledTimings cost = ct;
@@ -318,7 +317,7 @@ void run(const Options& o) {
   const double paper_steps = 30.0 / projection_dt, paper_substeps = dem_steps / std::max(steps, 1.0);
   const double projected = paper_steps * (paper_fluid * (fluid_cost + coupling_cost) + paper_substeps * paper_grains * dem_cost);
 
-  auto sum = examples::coupled_summary("sheetflow", solver, wall_s, output_seconds);
+  auto sum = examples::coupled_summary("sheetflow", solver, run, output_seconds);
   // <prefix>steady, _drifting, _drift, _drift_half_width: one verdict of diagnostics::SteadyStateTest
   const auto verdict_metrics = [&sum](const std::string& prefix, const auto& v) {
     sum.metric(prefix + "steady", v.steady() ? 1.0 : 0.0)
@@ -335,7 +334,7 @@ void run(const Options& o) {
       .metric("bed_top", bed.top)
       .metric("bed_packing_poured", bed.packing)
       .metric("profile_samples", double(grain_prof.samples()))
-      .metric("particle_steps_per_s", (fluid_total + double(n_grains)) * steps / wall_s)
+      .metric("particle_steps_per_s", (fluid_total + double(n_grains)) * steps / run.wall_seconds)
       .metric("dt_mean", mean_dt)
       .metric("dt_mean_window", window_dt)
       .metric("projected_paper_scale_30s_hours", projected / 3600)

@@ -14,6 +14,7 @@
 namespace fs = std::filesystem;
 using demps::test::fresh_dir;
 using demps::test::run_example;
+using demps::test::summary_metric;
 using demps::test::text_of;
 
 namespace {
@@ -44,6 +45,9 @@ TEST_CASE("hydrostatic: restarted half-way, the final checkpoint is byte-identic
   REQUIRE(r.size() == 1);
   CHECK(r[0].first == a[1].first);
   CHECK(text_of(r[0].second) == text_of(a[1].second));
+  // the summary counts the steps since the restart, as its timings and wall time do (the checkpoints are
+  // named by step)
+  CHECK(summary_metric(text_of(d / "a" / "summary.json"), "steps") == double(r[0].first - a[0].first));
   // the VTK series goes on after the frames before the restart: 11 frames (t = 0, 0.02, ..., 0.2), no repeats
   const std::string pvd = text_of(d / "a" / "particles.pvd");
   std::ptrdiff_t frames = 0;
@@ -74,12 +78,18 @@ TEST_CASE("sheetflow: restarted from its periodic checkpoint, the run ends with 
   REQUIRE(run_example("sheetflow", common + " --checkpoint " + (d / "c.*.ckp").string() + " --checkpoint-every 0.01", d / "a.log") == 0);
   const auto a = checkpoints(d, "c");
   REQUIRE(a.size() == 2);
+  const std::string whole = text_of(d / "summary.json");
   REQUIRE(run_example("sheetflow", common + " --restart " + a[0].second.string() + " --checkpoint " + (d / "r.*.ckp").string(),
               d / "b.log") == 0);
   const auto r = checkpoints(d, "r");
   REQUIRE(r.size() == 1);
   CHECK(text_of(r[0].second) == text_of(a[1].second));
   CHECK(text_of(d / "b.log").find("pouring") == std::string::npos);  // the bed came from the checkpoint
+  // the summary's steps and DEM sub-steps are the restarted run's own, as its timings are
+  const std::string half = text_of(d / "summary.json");
+  CHECK(summary_metric(half, "steps") == double(r[0].first - a[0].first));
+  CHECK(summary_metric(half, "dem_steps") > 0);
+  CHECK(summary_metric(half, "dem_steps") < summary_metric(whole, "dem_steps"));
   // the time series was continued, not repeated: strictly increasing times
   std::ifstream ts(d / "timeseries.csv");
   std::string line;
