@@ -72,8 +72,9 @@ struct PairView {
   /// bit for bit), everything else through the scalar visit. Opt-in per pass, measured at paper scale
   /// (benchmarks/README.md, "Session 20"): the prediction's pass (viscosity, n and Dn/Dt at r^k) is 13 %
   /// faster with it. As the default visit it made the passes over cut rows (nothing to reject) 5-20 %
-  /// slower, since every caller carries a second copy of f and GCC inlined less; and the number-density
-  /// pass that keeps the cut rows was 5 % slower with it (each kept pair is handled twice).
+  /// slower, since every caller carries a second copy of f and GCC inlined less. The number-density pass
+  /// that keeps the cut rows was 5 % slower with it at start-up (each kept pair is handled twice) but is
+  /// faster in a developed flow, so it uses it too (for_each_neighbor_keeping).
   template <class F>
   void for_each_neighbor_filtered(std::size_t i, T re, F&& f) const {
     if (reads_cut_rows(re))
@@ -275,7 +276,12 @@ private:
 };
 
 /// v.for_each_neighbor(i, re, f); with a writer (not null), row i of its InRangeRows also gets the pairs
-/// visited, in order. The passes that fill the rows (number_density.hpp) visit through this.
+/// visited, in order. The passes that fill the rows (number_density.hpp) visit through this. With a writer
+/// the rows are the whole list's, skin and all, so they go through the AVX2 filter (same pairs, order and
+/// bits). In a developed flow the scalar visit's range test mispredicts: the pattern of kept entries along a
+/// row differs from particle to particle, while on the start-up lattice it repeats. From the paper-scale
+/// channel's 1.8 s checkpoint the assembly phase, relative to the prediction's, fell by 15 % with the
+/// filter; at start-up it was 5 % slower (benchmarks/README.md, "Session 24").
 template <int D, Scalar T, class F>
 void for_each_neighbor_keeping(const PairView<D, T>& v, const InRangeWriter<T>* writer, std::size_t i, T re, F&& f) {
   if (!writer) {
@@ -283,7 +289,7 @@ void for_each_neighbor_keeping(const PairView<D, T>& v, const InRangeWriter<T>* 
     return;
   }
   auto row = writer->row(i);
-  v.for_each_neighbor(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
+  v.for_each_neighbor_filtered(i, re, [&](std::size_t j, const Vec<D, T>& d, T r) {
     f(j, d, r);
     row.keep(j, r);
   });
