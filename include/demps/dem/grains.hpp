@@ -59,6 +59,8 @@ public:
   static constexpr bool has_external = External::enabled;
   /// Below this many grains the loops run on one thread: a parallel region costs more than the work.
   static constexpr std::ptrdiff_t parallel_threshold = 1024;
+  /// Entries of a contact row tested per chunk before their forces (pair_row).
+  static constexpr Index contact_chunk = 32;
 
   Grains(const Box<D, T>& box, const Parameters& p, const LawParameters& lp) : box_(box), p_(p), law_(lp) {
     p_.validate();
@@ -554,65 +556,85 @@ private:
     VecT Fi = VecT::Zero();
     Ang Qi = zero_ang();
     T sqrt_half_mi = T(0);  // sqrt(m_i / 2), computed at the first equal-mass contact of the row
-    for (Index k = kb; k < ke; ++k) {
-      const auto j = std::size_t(list_.indices[std::size_t(k)]);
-      ContactState<D, T>& st = hist_.pairs[std::size_t(k)];
-      // grains are wrapped at each list build and move less than skin/2 between builds, and periods are
-      // >= 2 cutoffs: Box::nearest_image's precondition holds
-      const VecT d = box_.nearest_image(VecT(x[j] - xi));
-      const T rsum = ri + r[j];
-      const T d2 = d.squaredNorm();
-      if (d2 >= rsum * rsum || (fi && fx[j])) {  // eq. (21): not in J
-        if (st.overlap > T(0)) st = ContactState<D, T>{};
-        continue;
+    // The row in chunks, two passes each. The first tests every entry with no branch on the outcome and
+    // packs the touching ones; the second computes their forces in row order, so the same arithmetic in the
+    // same order as one pass (bit for bit). In the settled bed of bench_dem_bed the contact phase is 10-13 %
+    // faster so (benchmarks/README.md, "Session 24").
+    Index hit_k[contact_chunk];
+    VecT hit_d[contact_chunk];
+    T hit_d2[contact_chunk];
+    for (Index k0 = kb; k0 < ke; k0 += contact_chunk) {
+      const Index k1 = std::min<Index>(ke, k0 + contact_chunk);
+      int hits = 0;
+      for (Index k = k0; k < k1; ++k) {
+        const auto j = std::size_t(list_.indices[std::size_t(k)]);
+        // grains are wrapped at each list build and move less than skin/2 between builds, and periods are
+        // >= 2 cutoffs: Box::nearest_image's precondition holds
+        const VecT d = box_.nearest_image(VecT(x[j] - xi));
+        const T rsum = ri + r[j];
+        const T d2 = d.squaredNorm();
+        const bool in = (d2 < rsum * rsum) & !(fi & (fx[j] != 0));  // eq. (21): j in J
+        hit_k[hits] = k;
+        hit_d[hits] = d;
+        hit_d2[hits] = d2;
+        hits += int(in);
+        ContactState<D, T>& st = hist_.pairs[std::size_t(k)];
+        if ((!in) & (st.overlap > T(0))) st = ContactState<D, T>{};  // a contact that has just ended
       }
-      const T dist = std::sqrt(d2);
-      ContactInput<D, T> c;
-      c.overlap = rsum - dist;
-      c.normal = d * (T(1) / dist);
-      c.vrel = v[j] - vi;
-      if constexpr (rotates) {
-        const Ang& wj = s_.template get<field::AngularVelocity>()[j];
-        c.vrel -= cross(Ang(ri * wi + r[j] * wj), c.normal);
-      }
-      const T mj = m[j];
-      if (mj == mi && !fi && !fx[j]) {  // equal masses (monodisperse beds): m* = m/2, its root once per row
-        if (!(sqrt_half_mi > T(0))) sqrt_half_mi = std::sqrt(T(0.5) * mi);
-        c.m_eff = T(0.5) * mi;
-        c.sqrt_m_eff = sqrt_half_mi;
-      } else {
-        c.m_eff = fi ? mj : (fx[j] ? mi : mi * mj / (mi + mj));
-        c.sqrt_m_eff = std::sqrt(c.m_eff);
-      }
-      c.r_eff = ri * r[j] / rsum;
-      c.mu = law_.mu(VecT(xi + ri * c.normal));
-      c.wall = false;
-      if (!(st.overlap > T(0))) {  // a new contact: one collision for each grain
-        ++fresh;
+      for (int h = 0; h < hits; ++h) {
+        const Index k = hit_k[h];
+        const auto j = std::size_t(list_.indices[std::size_t(k)]);
+        ContactState<D, T>& st = hist_.pairs[std::size_t(k)];
+        const VecT d = hit_d[h];
+        const T rsum = ri + r[j];
+        const T dist = std::sqrt(hit_d2[h]);
+        ContactInput<D, T> c;
+        c.overlap = rsum - dist;
+        c.normal = d * (T(1) / dist);
+        c.vrel = v[j] - vi;
+        if constexpr (rotates) {
+          const Ang& wj = s_.template get<field::AngularVelocity>()[j];
+          c.vrel -= cross(Ang(ri * wi + r[j] * wj), c.normal);
+        }
+        const T mj = m[j];
+        if (mj == mi && !fi && !fx[j]) {  // equal masses (monodisperse beds): m* = m/2, its root once per row
+          if (!(sqrt_half_mi > T(0))) sqrt_half_mi = std::sqrt(T(0.5) * mi);
+          c.m_eff = T(0.5) * mi;
+          c.sqrt_m_eff = sqrt_half_mi;
+        } else {
+          c.m_eff = fi ? mj : (fx[j] ? mi : mi * mj / (mi + mj));
+          c.sqrt_m_eff = std::sqrt(c.m_eff);
+        }
+        c.r_eff = ri * r[j] / rsum;
+        c.mu = law_.mu(VecT(xi + ri * c.normal));
+        c.wall = false;
+        if (!(st.overlap > T(0))) {  // a new contact: one collision for each grain
+          ++fresh;
 #if defined(_OPENMP)
 #pragma omp atomic
 #endif
-        ++coll[i];
+          ++coll[i];
 #if defined(_OPENMP)
 #pragma omp atomic
 #endif
-        ++coll[j];
-      }
-      if (c.overlap > p_.max_overlap * std::min(ri, r[j])) bad = std::max(bad, long(i));
-      ++touching;
-      const ContactResult<D, T> res = law_.force(c, st, dt_);
-      Fi += res.force;
-      Ang tj = zero_ang();  // the reaction torque on j (stays zero without rotation)
-      if constexpr (rotates) {
-        const Ang tq = torque_of(c.normal, res.force);  // lever +r_i n on i, -r_j n with -F on j
-        Qi += ri * tq;
-        tj = r[j] * tq;
-      }
-      if (j >= own.lo && j < own.hi) {
-        F[j] -= res.force;
-        if constexpr (rotates) Q[j] += tj;
-      } else {
-        own.spill->push_back(Spill{Index(j), VecT(-res.force), tj});
+          ++coll[j];
+        }
+        if (c.overlap > p_.max_overlap * std::min(ri, r[j])) bad = std::max(bad, long(i));
+        ++touching;
+        const ContactResult<D, T> res = law_.force(c, st, dt_);
+        Fi += res.force;
+        Ang tj = zero_ang();  // the reaction torque on j (stays zero without rotation)
+        if constexpr (rotates) {
+          const Ang tq = torque_of(c.normal, res.force);  // lever +r_i n on i, -r_j n with -F on j
+          Qi += ri * tq;
+          tj = r[j] * tq;
+        }
+        if (j >= own.lo && j < own.hi) {
+          F[j] -= res.force;
+          if constexpr (rotates) Q[j] += tj;
+        } else {
+          own.spill->push_back(Spill{Index(j), VecT(-res.force), tj});
+        }
       }
     }
     if (!fi) {
