@@ -573,7 +573,9 @@ private:
         const VecT d = box_.nearest_image(VecT(x[j] - xi));
         const T rsum = ri + r[j];
         const T d2 = d.squaredNorm();
-        const bool in = (d2 < rsum * rsum) & !(fi & (fx[j] != 0));  // eq. (21): j in J
+        // eq. (21): j in J; written as the negated "not in J" test, so that a NaN distance counts as in J,
+        // as it did in the single loop
+        const bool in = !(d2 >= rsum * rsum) & !(fi & (fx[j] != 0));
         hit_k[hits] = k;
         hit_d[hits] = d;
         hit_d2[hits] = d2;
