@@ -278,10 +278,11 @@ private:
 /// v.for_each_neighbor(i, re, f); with a writer (not null), row i of its InRangeRows also gets the pairs
 /// visited, in order. The passes that fill the rows (number_density.hpp) visit through this. With a writer
 /// the rows are the whole list's, skin and all, so they go through the AVX2 filter (same pairs, order and
-/// bits). In a developed flow the scalar visit's range test mispredicts: the pattern of kept entries along a
-/// row differs from particle to particle, while on the start-up lattice it repeats. From the paper-scale
-/// channel's 1.8 s checkpoint the assembly phase, relative to the prediction's, fell by 15 % with the
-/// filter; at start-up it was 5 % slower (benchmarks/README.md, "Session 24").
+/// bits). From the paper-scale channel's 1.8 s checkpoint the assembly phase, relative to the prediction's,
+/// fell by 15 % with the filter, where session 20 had measured it 5 % slower on start-up steps
+/// (benchmarks/README.md, "Session 24"). The likely reason, not measured: the scalar visit's range test
+/// mispredicts once the pattern of kept entries differs from row to row, while on the start-up lattice it
+/// repeats.
 template <int D, Scalar T, class F>
 void for_each_neighbor_keeping(const PairView<D, T>& v, const InRangeWriter<T>* writer, std::size_t i, T re, F&& f) {
   if (!writer) {
